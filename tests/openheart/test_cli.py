@@ -1,0 +1,27 @@
+"""The console script, run as a user would."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+
+def _run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "openheart.cli", *args], capture_output=True, text=True, timeout=300)
+
+
+def test_help_lists_commands() -> None:
+    r = _run("--help")
+    assert r.returncode == 0
+    assert "robot" in r.stdout
+
+
+def test_robot_info_json() -> None:
+    r = _run("robot", "info", "--json")
+    assert r.returncode == 0, r.stderr
+    info = json.loads(r.stdout)
+    for key in ("nq", "nv", "nu", "mass_kg", "joint_names", "fk_max_err_m"):
+        assert key in info
+    assert info["fk_max_err_m"] <= 1e-6
+    assert info["nq"] == 27 and info["nv"] == 26 and info["nu"] == 19

@@ -1,0 +1,99 @@
+"""The three backends agree on the robot."""
+
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from openheart.errors import RobotDescriptionError
+from openheart.world import World
+from robots import spec
+from robots.checks import fk_agreement
+from robots.description import go2_description_dir, parse_go2_urdf
+from robots.loaders import pinocchio_model, placo_robot
+
+GO2_MASS_KG = 16.085
+
+
+def test_joint_names_and_order_agree_across_backends() -> None:
+    model = pinocchio_model()
+    assert tuple(model.names[2:]) == spec.JOINT_NAMES
+    robot = placo_robot()
+    assert tuple(robot.model.names[2:]) == spec.JOINT_NAMES
+    world = World()
+    import mujoco
+
+    mj_names = tuple(world.model.joint(i).name for i in range(world.model.njnt))
+    assert mj_names[0] == "root"
+    robot_joints = tuple(n for n in mj_names[1:] if n in spec.JOINT_NAMES)
+    assert robot_joints == spec.JOINT_NAMES
+    act = tuple(mujoco.mj_id2name(world.model, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(world.model.nu))
+    assert act == spec.ACTUATOR_NAMES
+
+
+def test_sizes_and_mass_agree() -> None:
+    model = pinocchio_model()
+    world = World()
+    assert (model.nq, model.nv) == (world.model.nq, world.model.nv) == (27, 26)
+    assert placo_robot().model.nq == model.nq
+    arm = sum(link.mass for link in spec.ARM_LINKS)
+    assert pin.computeTotalMass(model) == pytest.approx(GO2_MASS_KG + arm, abs=1e-9)
+    assert float(np.sum(world.model.body_mass)) == pytest.approx(GO2_MASS_KG + arm, abs=1e-9)
+
+
+def test_forward_kinematics_agree_at_random_configurations() -> None:
+    fk = fk_agreement(n=120, seed=3)
+    assert fk.max_pos_err_m <= 1e-6
+    assert fk.max_rot_err_rad <= 1e-6
+
+
+def test_actuator_limits_follow_the_table() -> None:
+    world = World()
+    for k, j in enumerate(spec.ACTUATED_JOINTS):
+        lo, hi = world.model.actuator_ctrlrange[world.idx.actuator[k]]
+        assert (lo, hi) == (-j.effort_limit, j.effort_limit)
+    legs = {j.name: j.effort_limit for j in spec.JOINTS if j.group is spec.JointGroup.LEG}
+    assert legs["FL_hip_joint"] == 23.7 and legs["RR_thigh_joint"] == 23.7 and legs["FR_calf_joint"] == 45.43
+
+
+def test_manipulator_friction_is_zero() -> None:
+    world = World()
+    m = world.model
+    arm_bodies = {m.body(n).id for n in (ls.name for ls in spec.ARM_LINKS) if n != "arm_base_link"}
+    arm_geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] in arm_bodies]
+    assert arm_geoms, "arm has collision geoms"
+    assert np.all(m.geom_friction[arm_geoms, 0] == 0.0)
+    hooks = [g for g in arm_geoms if "hook" in (m.geom(g).name or "")]
+    assert len(hooks) == 2
+
+
+def test_missing_robot_file_names_the_file(tmp_path: Path) -> None:
+    missing = tmp_path / "nope.urdf"
+    with pytest.raises(RobotDescriptionError, match=r"nope\.urdf"):
+        parse_go2_urdf(missing)
+
+
+def test_malformed_urdf_names_the_file(tmp_path: Path) -> None:
+    bad = tmp_path / "urdf" / "broken.urdf"
+    bad.parent.mkdir()
+    bad.write_text("<robot><link name='a'>")
+    with pytest.raises(RobotDescriptionError, match=r"broken\.urdf"):
+        parse_go2_urdf(bad)
+
+
+def test_missing_mesh_names_the_mesh(tmp_path: Path) -> None:
+    src = go2_description_dir() / "urdf" / "go2.urdf"
+    root = ET.parse(src).getroot()
+    mesh = root.find("link/collision/geometry/mesh")
+    assert mesh is not None
+    mesh.set("filename", "package://x/collisions/does_not_exist.stl")
+    (tmp_path / "urdf").mkdir()
+    (tmp_path / "collisions").mkdir()
+    out = tmp_path / "urdf" / "go2.urdf"
+    ET.ElementTree(root).write(out)
+    with pytest.raises(RobotDescriptionError, match=r"does_not_exist\.stl"):
+        parse_go2_urdf(out)
