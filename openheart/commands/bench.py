@@ -1,0 +1,39 @@
+"""``openheart bench controller|transport``: benchmarks that print one JSON object.
+
+Each benchmark's code lives beside what it measures; this module only wires
+the CLI (``controllers.bench`` and ``openheart.services.bench``).
+"""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmarks (print one JSON object)")
+    bsub = p.add_subparsers(dest="bench_command", metavar="BENCHMARK", required=True)
+
+    c = bsub.add_parser("controller", help="whole-body QP: timing, tracking, falls, pull")
+    c.add_argument("--json", action="store_true", help="print one JSON object only")
+    c.add_argument("--quick", action="store_true", help="short run (<= 60 s)")
+    c.add_argument("--episodes", type=int, default=None, help="random-command episodes (default 100, quick 3)")
+    c.add_argument("--seed", type=int, default=0)
+    c.set_defaults(handler=_controller)
+
+    t = bsub.add_parser("transport", help="Zenoh latency and lockstep real-time factor")
+    t.add_argument("--json", action="store_true", help="print one JSON object only")
+    t.add_argument("--quick", action="store_true", help="short run")
+    t.add_argument("--seed", type=int, default=0)
+    t.set_defaults(handler=_transport)
+
+
+def _controller(args: argparse.Namespace) -> int:
+    from controllers.bench import run
+
+    return run(args)
+
+
+def _transport(args: argparse.Namespace) -> int:
+    from openheart.services.bench import run
+
+    return run(args)
