@@ -1,0 +1,207 @@
+"""Distil an expert low level (the whole-body QP) into ``LearnedLowLevel`` with DAgger.
+
+Each iteration rolls out episodes in the full MuJoCo world with random
+piecewise-constant commands. At every control step the expert labels the
+visited state with its motor torques; the executed torques come from the expert
+with probability ``beta_i`` (decaying over iterations) and from the student
+otherwise, so the data set covers the states the student itself reaches. The
+student is then refit on everything gathered so far.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from controllers.learned import (
+    LearnedLowLevelConfig,
+    ObservationBuilder,
+    TorquePolicy,
+    save_policy,
+)
+from openheart.contracts import DEFAULT_EE_POS_M, Command, JointCommand, LowLevelController
+from openheart.world import ACTUATED_IN_JOINTS, World
+from robots import spec
+from robots.loaders import standing_configuration
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class DistillConfig:
+    """DAgger settings. Times in [s]; ``beta0`` is the expert's share in iteration 0."""
+
+    expert: str = "qp"
+    iterations: int = 8
+    episodes_per_iteration: int = 4
+    episode_s: float = 6.0
+    beta0: float = 1.0
+    beta_decay: float = 0.5
+    epochs: int = 40
+    batch_size: int = 2048
+    lr: float = 1e-3
+    seed: int = 0
+    walk: bool = False  # random base velocities too (needs an expert that trots)
+    ee_box_m: tuple[tuple[float, float], ...] = ((0.35, 0.6), (-0.2, 0.2), (0.1, 0.4))
+    net: LearnedLowLevelConfig = field(default_factory=LearnedLowLevelConfig)
+
+
+@dataclass(frozen=True)
+class DistillResult:
+    samples: int
+    wall_s: float
+    student_falls: int
+    student_episodes: int
+    student_ee_err_m: float
+    train_mse: float
+
+
+class CommandSampler:
+    """Random piecewise-constant commands (a change every 1–3 s)."""
+
+    def __init__(self, cfg: DistillConfig, rng: np.random.Generator) -> None:
+        self.cfg, self.rng = cfg, rng
+        self.next_change_s = 0.0
+        self.current = Command.default()
+
+    def __call__(self, t_s: float) -> Command:
+        if t_s >= self.next_change_s:
+            lo, hi = np.array(self.cfg.ee_box_m).T
+            ee = self.rng.uniform(lo, hi) if t_s > 0 else np.array(DEFAULT_EE_POS_M)
+            vel = np.zeros(3)
+            if self.cfg.walk and t_s > 0:
+                vel = self.rng.uniform([-0.3, -0.3, -0.8], [0.6, 0.3, 0.8])
+            self.current = Command(
+                ee_pos_m=ee,
+                ee_quat_xyzw=np.array([0.0, 0.0, 0.0, 1.0]),
+                base_vel=vel,
+                gripper_close=bool(self.rng.random() < 0.5),
+            )
+            self.next_change_s = t_s + self.rng.uniform(1.0, 3.0)
+        return self.current
+
+
+def _fallen(world: World) -> bool:
+    up = world.data.xmat[world.idx.base_body].reshape(3, 3)[2, 2]
+    return world.base_height_m() < 0.18 or up < 0.6
+
+
+def _applied(jc: JointCommand, world: World, limits: np.ndarray) -> np.ndarray:
+    q = world.data.qpos[world.idx.joint_qpos][ACTUATED_IN_JOINTS]
+    qd = world.data.qvel[world.idx.joint_dof][ACTUATED_IN_JOINTS]
+    return np.clip(jc.torques(q, qd) / limits, -0.995, 0.995)
+
+
+def rollout(
+    world: World,
+    expert: LowLevelController,
+    student: Callable[[np.ndarray], np.ndarray] | None,
+    beta: float,
+    seconds: float,
+    rng: np.random.Generator,
+    cfg: DistillConfig,
+    builder: ObservationBuilder,
+) -> tuple[np.ndarray, np.ndarray, bool, float]:
+    """One episode. Returns (observations, expert labels, fell, mean EE error [m])."""
+    limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
+    world.set_q_pinocchio(standing_configuration())
+    state = world.robot_state()
+    expert.reset(state)
+    sampler = CommandSampler(cfg, rng)
+    decim = max(1, round(expert.control_dt_s / world.dt_s))
+    obs_l, lab_l, ee_err = [], [], []
+    fell = False
+    for k in range(int(seconds / expert.control_dt_s)):
+        state = world.robot_state(seq=k)
+        cmd = sampler(state.stamp_s)
+        label = _applied(expert.step(state, cmd), world, limits)
+        obs = builder(state, cmd)
+        obs_l.append(obs)
+        lab_l.append(label)
+        ee_err.append(float(np.linalg.norm(obs[52:55])))
+        use_expert = student is None or rng.random() < beta
+        act = label if use_expert else student(obs)  # type: ignore[misc]
+        world.apply_torques(act * limits)
+        world.step(decim)
+        if _fallen(world):
+            fell = True
+            break
+    return np.array(obs_l), np.array(lab_l), fell, float(np.mean(ee_err[len(ee_err) // 3 :]))
+
+
+def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResult:
+    """Run DAgger and write the checkpoint to ``out`` (and its JSON beside it)."""
+    from openheart.lowlevel import make_low_level
+
+    t0 = time.perf_counter()
+    torch.manual_seed(cfg.seed)
+    rng = np.random.default_rng(cfg.seed)
+    world = World()
+    expert = make_low_level(cfg.expert)
+    builder = ObservationBuilder()
+    policy = TorquePolicy(cfg.net)
+    opt = torch.optim.Adam(policy.parameters(), lr=cfg.lr)
+
+    def student(obs: np.ndarray) -> np.ndarray:
+        with torch.no_grad():
+            return policy(torch.as_tensor(obs, dtype=torch.float32)[None])[0].numpy().astype(np.float64)
+
+    all_obs: list[np.ndarray] = []
+    all_lab: list[np.ndarray] = []
+    mse = float("nan")
+    bar = tqdm(range(cfg.iterations), desc="DAgger", disable=not progress)
+    for it in bar:
+        beta = cfg.beta0 * cfg.beta_decay**it
+        for _ in range(cfg.episodes_per_iteration):
+            o, lab, _, _ = rollout(world, expert, None if it == 0 else student, beta, cfg.episode_s, rng, cfg, builder)
+            all_obs.append(o)
+            all_lab.append(lab)
+        obs_t = torch.as_tensor(np.concatenate(all_obs), dtype=torch.float32)
+        lab_t = torch.as_tensor(np.concatenate(all_lab), dtype=torch.float32)
+        policy.obs_mean.copy_(obs_t.mean(0))
+        policy.obs_std.copy_(obs_t.std(0).clamp_min(0.05))  # no blow-up of near-constant inputs
+        mse = _fit(policy, opt, obs_t, lab_t, cfg)
+        bar.set_postfix(samples=len(obs_t), mse=f"{mse:.4f}", beta=f"{beta:.2f}")
+    # Evaluate the student alone.
+    falls, errs = 0, []
+    n_eval = max(2, cfg.episodes_per_iteration)
+    for _ in range(n_eval):
+        _, _, fell, err = rollout(world, expert, student, 0.0, cfg.episode_s, rng, cfg, builder)
+        falls += int(fell)
+        errs.append(err)
+    result = DistillResult(
+        samples=int(sum(len(o) for o in all_obs)),
+        wall_s=time.perf_counter() - t0,
+        student_falls=falls,
+        student_episodes=n_eval,
+        student_ee_err_m=float(np.mean(errs)),
+        train_mse=mse,
+    )
+    save_policy(out, policy, cfg.net, {"distill_config": asdict(cfg), "result": asdict(result)})
+    log.info("wrote %s: %s", out, json.dumps(asdict(result)))
+    return result
+
+
+def _fit(
+    policy: TorquePolicy, opt: torch.optim.Optimizer, obs: torch.Tensor, lab: torch.Tensor, cfg: DistillConfig
+) -> float:
+    n = len(obs)
+    loss_v = float("nan")
+    for _ in range(cfg.epochs):
+        perm = torch.randperm(n)
+        for s in range(0, n, cfg.batch_size):
+            idx = perm[s : s + cfg.batch_size]
+            loss = torch.mean((policy(obs[idx]) - lab[idx]) ** 2)
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            loss_v = float(loss)
+    return loss_v

@@ -1,0 +1,166 @@
+"""A learned low level: an MLP that maps (proprioception, command) to motor torques.
+
+It implements :class:`openheart.contracts.LowLevelController`, so it swaps with
+the whole-body QP by name (``--low-level learned``). It is trained by
+``controllers.distill`` (DAgger: the student drives, an expert low level labels
+every visited state), the way a model-based controller is distilled into a
+network that a robot can run without a QP solver.
+
+Observation (``LOWLEVEL_OBS_DIM`` = 64), all from :class:`RobotState` and :class:`Command`:
+
+==========================  ====  =======================================
+projected gravity (base)     3    unit vector
+base angular velocity        3    [rad/s], base frame
+base linear velocity         3    [m/s], base frame
+joint position - nominal    20    [rad] / [m]
+joint velocity              20    [rad/s] / [m/s]
+EE position (heading)        3    [m]  (current, from Pinocchio FK)
+EE position error            3    [m]  (target - current)
+EE target quaternion         4    xyzw, heading frame
+base velocity command        3    vx, vy [m/s], yaw rate [rad/s]
+gripper close                1    0 / 1
+base height                  1    [m] (odometry)
+==========================  ====  =======================================
+
+Action: (19,) torques normalised by each motor's limit, squashed with tanh.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import torch
+from scipy.spatial.transform import Rotation
+from torch import nn
+
+from openheart.contracts import Command, JointCommand, RobotState
+from openheart.errors import CheckpointError
+from robots import spec
+from robots.loaders import pinocchio_model
+
+LOWLEVEL_OBS_DIM = 64
+DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "learned_lowlevel.pt"
+
+
+@dataclass(frozen=True)
+class LearnedLowLevelConfig:
+    """Network shape; saved beside every checkpoint."""
+
+    hidden: tuple[int, ...] = (256, 256, 128)
+    obs_dim: int = LOWLEVEL_OBS_DIM
+    act_dim: int = len(spec.ACTUATOR_NAMES)
+
+
+class TorquePolicy(nn.Module):
+    """MLP with ELU activations and input normalisation (mean/std buffers)."""
+
+    obs_mean: torch.Tensor
+    obs_std: torch.Tensor
+
+    def __init__(self, cfg: LearnedLowLevelConfig) -> None:
+        super().__init__()
+        layers: list[nn.Module] = []
+        last = cfg.obs_dim
+        for h in cfg.hidden:
+            layers += [nn.Linear(last, h), nn.ELU()]
+            last = h
+        layers.append(nn.Linear(last, cfg.act_dim))
+        self.net = nn.Sequential(*layers)
+        self.register_buffer("obs_mean", torch.zeros(cfg.obs_dim))
+        self.register_buffer("obs_std", torch.ones(cfg.obs_dim))
+
+    def forward(self, obs: torch.Tensor) -> torch.Tensor:
+        """(B, obs_dim) -> (B, act_dim) normalised torques in (-1, 1)."""
+        x = (obs - self.obs_mean) / self.obs_std
+        return torch.tanh(self.net(x))
+
+
+class ObservationBuilder:
+    """Builds the low-level observation from a state and a command (shape (64,))."""
+
+    def __init__(self) -> None:
+        self.model = pinocchio_model()
+        self.data = self.model.createData()
+        self.ee_frame = self.model.getFrameId(spec.EE_FRAME)
+        self.q_nominal = spec.standing_pose().vector()
+
+    def __call__(self, state: RobotState, command: Command) -> np.ndarray:
+        rot_wb = Rotation.from_quat(state.q[3:7]).as_matrix()
+        gravity_b = rot_wb.T @ np.array([0.0, 0.0, -1.0])
+        pin.framesForwardKinematics(self.model, self.data, state.q)
+        rot_wh, p_wh = state.T_world_heading()
+        ee_h = rot_wh.T @ (self.data.oMf[self.ee_frame].translation - p_wh)
+        return np.concatenate(
+            [
+                gravity_b,
+                state.v[3:6],
+                state.v[0:3],
+                state.q[7:] - self.q_nominal,
+                state.v[6:],
+                ee_h,
+                command.ee_pos_m - ee_h,
+                command.ee_quat_xyzw,
+                command.base_vel,
+                [float(command.gripper_close)],
+                [state.q[2]],
+            ]
+        )
+
+
+class LearnedLowLevel:
+    """The learned low level behind the ``LowLevelController`` interface.
+
+    Args:
+        checkpoint: a file written by ``controllers.distill`` (default: the committed one).
+        control_dt_s: control period [s].
+    """
+
+    name = "learned"
+
+    def __init__(self, checkpoint: Path | str | None = None, control_dt_s: float = 0.002) -> None:
+        self.control_dt_s = control_dt_s
+        path = Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINT
+        self.policy, self.config = load_policy(path)
+        self.obs = ObservationBuilder()
+        self.limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
+
+    def reset(self, state: RobotState) -> None:
+        del state
+
+    def act_normalised(self, state: RobotState, command: Command) -> np.ndarray:
+        with torch.no_grad():
+            x = torch.as_tensor(self.obs(state, command), dtype=torch.float32)[None]
+            return self.policy(x)[0].numpy().astype(np.float64)
+
+    def step(self, state: RobotState, command: Command) -> JointCommand:
+        tau = self.act_normalised(state, command) * self.limits
+        return JointCommand(tau_ff=tau, stamp_s=state.stamp_s, seq=state.seq)
+
+
+def save_policy(path: Path, policy: TorquePolicy, cfg: LearnedLowLevelConfig, meta: dict[str, object]) -> None:
+    """Write the weights and, beside them, the resolved config + provenance as JSON."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"state_dict": policy.state_dict(), "config": asdict(cfg), "meta": meta}, path)
+    path.with_suffix(".json").write_text(json.dumps({"config": asdict(cfg), **meta}, indent=2, default=str))
+
+
+def load_policy(path: Path) -> tuple[TorquePolicy, LearnedLowLevelConfig]:
+    if not path.is_file():
+        raise CheckpointError(
+            f"learned low-level checkpoint not found: {path}; train one with `openheart distill` or use --low-level qp"
+        )
+    try:
+        blob = torch.load(path, map_location="cpu", weights_only=False)
+        cfg_d = dict(blob["config"])
+        cfg_d["hidden"] = tuple(cfg_d["hidden"])
+        cfg = LearnedLowLevelConfig(**cfg_d)
+        policy = TorquePolicy(cfg)
+        policy.load_state_dict(blob["state_dict"])
+    except Exception as e:  # any unreadable file is the user's to fix, not a traceback
+        raise CheckpointError(f"{path}: not a learned low-level checkpoint ({e})") from e
+    policy.eval()
+    return policy, cfg

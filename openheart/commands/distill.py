@@ -1,0 +1,38 @@
+"""``openheart distill``: train the learned low level from an expert (DAgger)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from dataclasses import asdict, replace
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("distill", help="train the learned low level by imitating the whole-body QP (DAgger)")
+    p.add_argument("--expert", default="qp", choices=("qp", "pd"), help="expert low level")
+    p.add_argument("--iterations", type=int, default=8)
+    p.add_argument("--episodes", type=int, default=4, help="episodes per iteration")
+    p.add_argument("--episode-s", type=float, default=6.0)
+    p.add_argument("--walk", action="store_true", help="random base velocities too")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", type=Path, default=None, help="checkpoint path (default: the committed one)")
+    p.set_defaults(handler=_distill)
+
+
+def _distill(args: argparse.Namespace) -> int:
+    from controllers.distill import DistillConfig, distill
+    from controllers.learned import DEFAULT_CHECKPOINT
+
+    cfg = replace(
+        DistillConfig(),
+        expert=args.expert,
+        iterations=args.iterations,
+        episodes_per_iteration=args.episodes,
+        episode_s=args.episode_s,
+        walk=args.walk,
+        seed=args.seed,
+    )
+    result = distill(cfg, args.out or DEFAULT_CHECKPOINT)
+    print(json.dumps(asdict(result)))
+    return 0

@@ -1,0 +1,381 @@
+"""The articulated object as the planner's training and evaluation code sees it.
+
+:class:`Articulated` is the small set of facts the rewards, ArtIEst targets and
+success test need: the object's MJCF file, its joint (name, type, range), the
+handle and panel cuboids at episode start, the ground-truth articulation
+information ``alpha`` and which bodies move. It is built from the project's
+object catalogue (``openheart.objects``) when present; :func:`procedural_objects`
+generates a small set of cabinets and drawers (every articulation type and
+handle type) with the same conventions, used by the tests and as a fallback.
+
+Conventions (shared with ``openheart.objects``): objects face -x with their front
+near x = 0, z up; the robot starts about 2 m in front (x ~ -2).
+
+State helpers (pure functions of ``MjModel``/``MjData``):
+
+* :func:`xi_norm`: the joint's motion normalised by its range, in [0, 1].
+* :func:`alpha_now`: ground-truth ``alpha`` (world frame) at the current opening.
+* :func:`handle_center_now`: handle cuboid centre at the current opening [m].
+"""
+
+from __future__ import annotations
+
+import hashlib
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from openheart.errors import ObjectFileError
+
+REVOLUTE, PRISMATIC = "revolute", "prismatic"
+OPENING_DIRECTIONS = ("left", "right", "up", "down", "pull")
+HANDLE_TYPES = ("bar", "handle", "knob")
+
+
+@dataclass(frozen=True)
+class Articulated:
+    """One articulated object.
+
+    Attributes:
+        name: object name.
+        xml_path: MJCF file (a fragment ``<mujoco>`` with a worldbody) to include.
+        joint_name: the object's joint in the MJCF.
+        joint_type: ``"revolute"`` or ``"prismatic"``.
+        joint_range: (lo, hi) [rad] or [m]; closed at ``lo``.
+        handle_corners_world: (8, 3) handle cuboid at the closed pose [m].
+        panel_corners_world: (8, 3) panel (door / drawer front) cuboid [m].
+        alpha_world: (3,) articulation information at the closed pose (world frame):
+            revolute: perpendicular vector from the handle centre to the joint axis [m];
+            prismatic: (0, 0, -1).
+        opening_direction: one of :data:`OPENING_DIRECTIONS`.
+        handle_type: one of :data:`HANDLE_TYPES`.
+        moving_body: name of the body carried by the joint (panel + handle).
+    """
+
+    name: str
+    xml_path: Path
+    joint_name: str
+    joint_type: str
+    joint_range: tuple[float, float]
+    handle_corners_world: np.ndarray
+    panel_corners_world: np.ndarray
+    alpha_world: np.ndarray
+    opening_direction: str
+    handle_type: str
+    moving_body: str
+
+    @property
+    def handle_center_world(self) -> np.ndarray:
+        return self.handle_corners_world.mean(axis=0)
+
+
+# -- state helpers --------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class JointIndex:
+    """Addresses of an object's joint in a compiled model."""
+
+    joint: int
+    qpos: int
+    dof: int
+    moving_body: int
+
+    @classmethod
+    def of(cls, model: mujoco.MjModel, obj: Articulated) -> JointIndex:
+        j = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_JOINT, obj.joint_name)
+        b = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, obj.moving_body)
+        if j < 0 or b < 0:
+            raise ObjectFileError(f"{obj.name}: joint {obj.joint_name!r} or body {obj.moving_body!r} not in the model")
+        return cls(j, int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), b)
+
+
+def xi_norm(obj: Articulated, q_joint: float) -> float:
+    """Opening normalised by the joint range (0 closed, 1 fully open), clipped to [0, 1]."""
+    lo, hi = obj.joint_range
+    return float(np.clip((q_joint - lo) / (hi - lo), 0.0, 1.0))
+
+
+def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
+    a = axis / np.linalg.norm(axis)
+    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
+
+
+def motion_of(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> tuple[np.ndarray, np.ndarray]:
+    """(R (3, 3), t (3,)): the rigid motion of the moving body since the closed pose (world frame)."""
+    q = float(data.qpos[idx.qpos]) - obj.joint_range[0]
+    axis = np.array(data.xaxis[idx.joint])
+    if obj.joint_type == REVOLUTE:
+        rot = _axis_angle(axis, q)
+        anchor = np.array(data.xanchor[idx.joint])
+        return rot, anchor - rot @ anchor
+    return np.eye(3), axis / np.linalg.norm(axis) * q
+
+
+def alpha_now(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> np.ndarray:
+    """(3,) ground-truth alpha (world frame) at the current opening."""
+    rot, _ = motion_of(obj, data, idx)
+    if obj.joint_type == REVOLUTE:
+        return rot @ obj.alpha_world
+    return obj.alpha_world.copy()
+
+
+def handle_center_now(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> np.ndarray:
+    rot, t = motion_of(obj, data, idx)
+    return rot @ obj.handle_center_world + t
+
+
+def handle_long_axis_now(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> np.ndarray:
+    """(3,) unit vector along the handle cuboid's longest side, current opening."""
+    rot, _ = motion_of(obj, data, idx)
+    return rot @ cuboid_axes(obj.handle_corners_world)[0][:, 0]
+
+
+def cuboid_axes(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Axes of a cuboid from its 8 corners.
+
+    Returns:
+        (axes (3, 3) columns = unit edge directions sorted longest first,
+        half_extents (3,) [m] in the same order, center (3,) [m]).
+    """
+    center = corners.mean(axis=0)
+    d = corners - center
+    # Principal axes of the corner cloud are the cuboid's edge directions.
+    _, s, vt = np.linalg.svd(d, full_matrices=False)
+    axes = vt.T
+    half = np.abs(d @ axes).max(axis=0)
+    order = np.argsort(-half)
+    return axes[:, order], half[order], center
+
+
+def box_corners(center: np.ndarray, half: np.ndarray, rot: np.ndarray | None = None) -> np.ndarray:
+    """(8, 3) corners of a box with half extents ``half`` rotated by ``rot``."""
+    signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=float)
+    r = np.eye(3) if rot is None else rot
+    return center + (signs * half) @ r.T
+
+
+# -- adapter from the object catalogue ---------------------------------------------------
+
+
+def _get(a: object, *names: str) -> object:
+    for n in names:
+        if isinstance(a, dict) and n in a:
+            return a[n]
+        if hasattr(a, n):
+            return getattr(a, n)
+    raise ObjectFileError(f"object annotation lacks any of {names}")
+
+
+def from_catalogue(obj: object) -> Articulated:
+    """Adapt an ``openheart.objects.load_object`` result to :class:`Articulated`."""
+    ann = _get(obj, "annotation", "ann")
+    joint = _get(ann, "joint", "joint_info")
+    jtype = str(_get(joint, "type", "joint_type", "kind")).lower()
+    jtype = REVOLUTE if jtype in ("revolute", "hinge") else PRISMATIC
+    lo, hi = (float(x) for x in _get(joint, "range", "limits", "joint_range"))  # type: ignore[attr-defined]
+    return Articulated(
+        name=str(_get(obj, "name")),
+        xml_path=Path(str(_get(obj, "xml_path"))),
+        joint_name=str(_get(joint, "name", "joint_name")),
+        joint_type=jtype,
+        joint_range=(lo, hi),
+        handle_corners_world=np.asarray(_get(ann, "handle_corners_world"), dtype=float),
+        panel_corners_world=np.asarray(_get(ann, "panel_corners_world"), dtype=float),
+        alpha_world=np.asarray(_get(ann, "alpha_world"), dtype=float),
+        opening_direction=str(_get(ann, "opening_direction")),
+        handle_type=str(_get(ann, "handle_type")),
+        moving_body=str(_get(joint, "body", "child_body", "moving_body")),
+    )
+
+
+def list_objects(split: str) -> list[Articulated]:
+    """Objects of ``split`` (``train`` / ``test``): the catalogue's when installed, else procedural."""
+    try:
+        from openheart import objects as catalogue  # type: ignore[attr-defined]
+    except ImportError:
+        return procedural_objects(split)
+    try:
+        return [from_catalogue(catalogue.load_object(n)) for n in catalogue.list_objects(split)]
+    except (ObjectFileError, AttributeError, TypeError, KeyError):
+        return procedural_objects(split)
+
+
+# -- procedural cabinets and drawers --------------------------------------------------------
+
+_PANEL_T = 0.02  # panel thickness [m]
+_HANDLE_STANDOFF = 0.045  # panel front face to handle axis [m]
+
+
+@dataclass(frozen=True)
+class CabinetSpec:
+    """Parameters of one procedural object (all lengths in metres)."""
+
+    name: str
+    direction: str  # left/right/up/down (revolute, hinge side) or pull (drawer)
+    handle_type: str
+    panel_w: float
+    panel_h: float
+    bottom_z: float
+    handle_len: float
+    handle_offset: tuple[float, float]  # handle centre on the panel (y, z) from panel centre
+    damping: float
+    joint_hi: float
+
+
+def _geom(pos: np.ndarray, size: tuple[float, ...], kind: str = "box", rgba: str = "0.6 0.5 0.4 1", extra: str = "") -> str:
+    p = " ".join(f"{v:.5f}" for v in pos)
+    s = " ".join(f"{v:.5f}" for v in size)
+    return f'<geom type="{kind}" pos="{p}" size="{s}" rgba="{rgba}" contype="2" conaffinity="3" {extra}/>'
+
+
+def _handle_geoms(cs: CabinetSpec, center: np.ndarray) -> tuple[list[str], np.ndarray]:
+    """Handle geoms (in the moving body's frame = world at closed pose) and cuboid half extents."""
+    vertical = cs.direction in ("left", "right")
+    axis = np.array([0.0, 0.0, 1.0]) if vertical else np.array([0.0, 1.0, 0.0])
+    rgba = "0.75 0.75 0.8 1"
+    out = []
+    if cs.handle_type == "knob":
+        stem_c = center + np.array([_HANDLE_STANDOFF / 2, 0, 0])
+        out.append(_geom(stem_c, (0.008, _HANDLE_STANDOFF / 2), "cylinder", rgba, 'zaxis="1 0 0"'))
+        out.append(_geom(center - np.array([0.005, 0, 0]), (0.02, 0.01), "cylinder", rgba, 'zaxis="1 0 0"'))
+        half = np.array([(_HANDLE_STANDOFF + 0.03) / 2, 0.02, 0.02])
+        cub_c = center + np.array([_HANDLE_STANDOFF / 2 - 0.0075, 0, 0])
+        return out, np.concatenate([cub_c, half])
+    radius = 0.009 if cs.handle_type == "bar" else 0.011
+    a, b = center - axis * cs.handle_len / 2, center + axis * cs.handle_len / 2
+    ft = " ".join(f"{v:.5f}" for v in (*a, *b))
+    out.append(f'<geom type="capsule" fromto="{ft}" size="{radius}" rgba="{rgba}" contype="2" conaffinity="3"/>')
+    inset = 0.015 if cs.handle_type == "handle" else 0.03
+    for end in (a + axis * inset, b - axis * inset):
+        ft = " ".join(f"{v:.5f}" for v in (*end, *(end + np.array([_HANDLE_STANDOFF, 0, 0]))))
+        out.append(f'<geom type="capsule" fromto="{ft}" size="0.006" rgba="{rgba}" contype="2" conaffinity="3"/>')
+    half = np.abs(axis) * (cs.handle_len / 2 + radius) + (1 - np.abs(axis)) * radius
+    half[0] = (_HANDLE_STANDOFF + radius) / 2
+    cub_c = center + np.array([(_HANDLE_STANDOFF - radius) / 2, 0, 0])
+    return out, np.concatenate([cub_c, half])
+
+
+def build_procedural(cs: CabinetSpec, out_dir: Path) -> Articulated:
+    """Write the MJCF of one procedural cabinet/drawer and return its :class:`Articulated`."""
+    depth = 0.4
+    pc = np.array([-_PANEL_T / 2, 0.0, cs.bottom_z + cs.panel_h / 2])  # panel centre
+    handle_c = pc + np.array([-_PANEL_T / 2 - _HANDLE_STANDOFF, cs.handle_offset[0], cs.handle_offset[1]])
+    handle_geoms, hc = _handle_geoms(cs, handle_c)
+    panel_half = np.array([_PANEL_T / 2, cs.panel_w / 2, cs.panel_h / 2])
+    carcass = _geom(
+        np.array([depth / 2 + 0.001, 0.0, (cs.bottom_z + cs.panel_h + 0.02) / 2]),
+        (depth / 2, cs.panel_w / 2 + 0.02, (cs.bottom_z + cs.panel_h + 0.02) / 2),
+        rgba="0.45 0.35 0.3 1",
+    )
+    panel = _geom(pc, tuple(panel_half), rgba="0.7 0.6 0.45 1")
+    jname, bname = f"{cs.name}_joint", f"{cs.name}_panel"
+    # Hinge side: left door = hinge on the robot's left (+y); swinging out toward -x.
+    if cs.direction == "pull":
+        jtype, axis, anchor = "slide", np.array([-1.0, 0, 0]), pc
+    elif cs.direction == "left":
+        jtype, axis, anchor = "hinge", np.array([0, 0, -1.0]), pc + np.array([0.0, cs.panel_w / 2, 0])
+    elif cs.direction == "right":
+        jtype, axis, anchor = "hinge", np.array([0, 0, 1.0]), pc + np.array([0.0, -cs.panel_w / 2, 0])
+    elif cs.direction == "up":
+        jtype, axis, anchor = "hinge", np.array([0, 1.0, 0]), pc + np.array([0.0, 0, cs.panel_h / 2])
+    else:  # down
+        jtype, axis, anchor = "hinge", np.array([0, -1.0, 0]), pc + np.array([0.0, 0, -cs.panel_h / 2])
+    anchor = anchor + np.array([-_PANEL_T / 2, 0, 0])
+    hi = cs.joint_hi
+    xml = f"""<mujoco model="{cs.name}">
+  <worldbody>
+    <body name="{cs.name}_carcass" pos="0 0 0">
+      {carcass}
+      <body name="{bname}" pos="0 0 0">
+        <joint name="{jname}" type="{jtype}" axis="{" ".join(map(str, axis))}" pos="{" ".join(f"{v:.5f}" for v in anchor)}"
+               range="0 {hi}" damping="{cs.damping}" frictionloss="0.05" armature="0.01"/>
+        <inertial pos="{" ".join(f"{v:.5f}" for v in pc)}" mass="1.5" diaginertia="0.05 0.05 0.05"/>
+        {panel}
+        {"".join(handle_geoms)}
+      </body>
+    </body>
+  </worldbody>
+</mujoco>
+"""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / f"{cs.name}.xml"
+    if not path.is_file() or path.read_text() != xml:
+        path.write_text(xml)
+    if jtype == "hinge":
+        # Perpendicular from the handle centre to the joint axis.
+        d = anchor - hc[:3]
+        alpha = d - axis * (d @ axis)
+    else:
+        alpha = np.array([0.0, 0.0, -1.0])
+    return Articulated(
+        name=cs.name,
+        xml_path=path,
+        joint_name=jname,
+        joint_type=REVOLUTE if jtype == "hinge" else PRISMATIC,
+        joint_range=(0.0, hi),
+        handle_corners_world=box_corners(hc[:3], hc[3:]),
+        panel_corners_world=box_corners(pc, panel_half),
+        alpha_world=alpha,
+        opening_direction=cs.direction,
+        handle_type=cs.handle_type,
+        moving_body=bname,
+    )
+
+
+def procedural_specs(split: str) -> list[CabinetSpec]:
+    """Deterministic parameters: train has 3 variants per (direction, handle), test 1 (disjoint sizes)."""
+    if split not in ("train", "test"):
+        raise ObjectFileError(f"unknown split {split!r}; use train or test")
+    seed = 0 if split == "train" else 1
+    per = 3 if split == "train" else 1
+    rng = np.random.default_rng(seed)
+    specs = []
+    for direction in OPENING_DIRECTIONS:
+        for handle in HANDLE_TYPES:
+            for k in range(per):
+                w = rng.uniform(0.35, 0.6)
+                h = rng.uniform(0.3, 0.6) if direction in ("up", "down", "pull") else rng.uniform(0.45, 0.7)
+                bottom = rng.uniform(0.15, 0.4)
+                hl = {"bar": rng.uniform(0.18, 0.3), "handle": rng.uniform(0.1, 0.14), "knob": 0.0}[handle]
+                if direction == "left":
+                    off = (-w / 2 + 0.07, rng.uniform(-0.1, 0.1))
+                elif direction == "right":
+                    off = (w / 2 - 0.07, rng.uniform(-0.1, 0.1))
+                elif direction == "up":
+                    off = (rng.uniform(-0.05, 0.05), -h / 2 + 0.06)
+                elif direction == "down":
+                    off = (rng.uniform(-0.05, 0.05), h / 2 - 0.06)
+                else:
+                    off = (rng.uniform(-0.05, 0.05), rng.uniform(-0.05, 0.05))
+                hi = 0.35 if direction == "pull" else float(rng.uniform(1.3, 1.6))
+                if direction == "up":
+                    hi = 1.2
+                specs.append(
+                    CabinetSpec(
+                        name=f"proc_{split}_{direction}_{handle}_{k}",
+                        direction=direction,
+                        handle_type=handle,
+                        panel_w=w,
+                        panel_h=h,
+                        bottom_z=bottom,
+                        handle_len=hl,
+                        handle_offset=off,
+                        damping=float(rng.uniform(0.3, 1.0)),
+                        joint_hi=hi,
+                    )
+                )
+    return specs
+
+
+def procedural_objects(split: str, out_dir: Path | None = None) -> list[Articulated]:
+    """The procedural object set of ``split`` (files cached under a temp folder)."""
+    specs = procedural_specs(split)
+    if out_dir is None:
+        key = hashlib.sha1(repr(specs).encode()).hexdigest()[:10]
+        out_dir = Path(tempfile.gettempdir()) / f"openheart-procedural-{key}"
+    return [build_procedural(cs, out_dir) for cs in specs]

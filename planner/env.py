@@ -1,0 +1,274 @@
+"""Training environment: one articulated object + the idealised tracker, rewards and resets.
+
+Episode start (the paper): the robot uniformly in a 2 m box centred 2 m in front
+of the object, heading in [-pi/4, pi/4], facing the object; 15 s episodes. A
+curriculum factor ``start_scale`` in (0, 1] shrinks the start box toward a
+near pose (0.75 m in front) early in training; at 1 the paper's distribution is
+used (evaluation always uses 1).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import mujoco
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from controllers.ideal import ArmIK, IdealConfig, IdealTracker
+from planner.articulated import (
+    Articulated,
+    JointIndex,
+    alpha_now,
+    handle_center_now,
+    handle_long_axis_now,
+    xi_norm,
+)
+from planner.features import FeatureBuilder
+from planner.observations import action_to_command, command_vector
+from planner.rewards import RewardInputs, compute_rewards, reward_table
+from planner.safe import SafeConfig
+from robots import spec
+
+#: Opening above which the object counts as "opening" (ArtIEst proprioceptive loss on).
+OPENING_MASK_XI = 0.03
+SUCCESS_XI = 0.33
+_GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
+
+
+@dataclass(frozen=True)
+class EnvConfig:
+    """Attributes:
+    episode_s: episode length [s].
+    start_center_m: distance of the start box centre in front of the object [m].
+    start_box_m: side of the square start box [m].
+    heading_range_rad: start heading half-range [rad].
+    near_start_m: start distance at curriculum scale 0 [m].
+    safe: SAFE settings.
+    ideal: idealised tracker settings.
+    """
+
+    episode_s: float = 15.0
+    start_center_m: float = 2.0
+    start_box_m: float = 2.0
+    heading_range_rad: float = np.pi / 4
+    near_start_m: float = 0.75
+    safe: SafeConfig = field(default_factory=SafeConfig)
+    ideal: IdealConfig = field(default_factory=IdealConfig)
+
+    @property
+    def max_steps(self) -> int:
+        return round(self.episode_s / self.ideal.control_dt_s)
+
+
+def sample_start(cfg: EnvConfig, rng: np.random.Generator, scale: float = 1.0) -> tuple[np.ndarray, float]:
+    """(base xy (2,), yaw) of an episode start; the object's front is at x = 0 facing -x."""
+    half = cfg.start_box_m / 2
+    far = np.array([-cfg.start_center_m + rng.uniform(-half, half), rng.uniform(-half, half)])
+    near = np.array([-cfg.near_start_m, 0.0])
+    xy = near + scale * (far - near)
+    yaw = float(rng.uniform(-cfg.heading_range_rad, cfg.heading_range_rad))
+    return xy, yaw
+
+
+class ObjectSim:
+    """An idealised tracker loaded with one object, plus its name-indexed geom sets."""
+
+    def __init__(self, obj: Articulated, cfg: EnvConfig, ik: ArmIK) -> None:
+        self.obj = obj
+        self.tracker = IdealTracker(obj.xml_path, cfg.ideal, ik=ik)
+        m = self.tracker.model
+        self.joint = JointIndex.of(m, obj)
+        base = self.tracker.base_body
+        robot = np.array([_descends(m, int(m.geom_bodyid[g]), base) for g in range(m.ngeom)])
+        grip_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in _GRIPPER_BODIES]
+        gripper = np.isin(m.geom_bodyid, grip_ids)
+        self.robot_geom = robot
+        self.nongripper_geom = robot & ~gripper
+        self.moving_geom = np.array([_descends(m, int(m.geom_bodyid[g]), self.joint.moving_body) for g in range(m.ngeom)])
+        lf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "left_finger_link")
+        rf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "right_finger_link")
+        self.left_geom = m.geom_bodyid == lf
+        self.right_geom = m.geom_bodyid == rf
+        self.gripper_geom = gripper
+
+    def contacts(self) -> tuple[bool, bool, bool, bool]:
+        """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision)."""
+        d = self.tracker.data
+        left = right = grip = coll = False
+        for i in range(d.ncon):
+            c = d.contact[i]
+            g1, g2 = int(c.geom1), int(c.geom2)
+            for a, b in ((g1, g2), (g2, g1)):
+                if self.moving_geom[b]:
+                    left |= bool(self.left_geom[a])
+                    right |= bool(self.right_geom[a])
+                    grip |= bool(self.gripper_geom[a])
+                if self.nongripper_geom[a] and not self.robot_geom[b]:
+                    coll = True
+        return left, right, grip, coll
+
+
+def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
+    while body > 0:
+        if body == ancestor:
+            return True
+        body = int(m.body_parentid[body])
+    return ancestor == 0
+
+
+@dataclass
+class EpisodeStats:
+    reward_terms: dict[str, float] = field(default_factory=dict)
+    max_xi: float = 0.0
+    steps: int = 0
+
+
+class OpeningEnv:
+    """One environment: cycles over ``objects``, steps the tracker, returns (obs, reward, done, info)."""
+
+    def __init__(self, objects: list[Articulated], cfg: EnvConfig, seed: int, ik: ArmIK | None = None) -> None:
+        self.cfg = cfg
+        self.objects = objects
+        self.rng = np.random.default_rng(seed)
+        self.ik = ik or ArmIK()
+        self._sims: dict[str, ObjectSim] = {}
+        self.features = FeatureBuilder(cfg.safe)
+        self.table = reward_table()
+        self.shaping = 0.0
+        self.start_scale = 1.0
+        self.sim: ObjectSim
+        self.step_count = 0
+        self.stats = EpisodeStats()
+        self._cmds = [np.zeros(10), np.zeros(10)]
+
+    def _sim_for(self, obj: Articulated) -> ObjectSim:
+        if obj.name not in self._sims:
+            self._sims[obj.name] = ObjectSim(obj, self.cfg, self.ik)
+        return self._sims[obj.name]
+
+    def reset(self, obj_index: int | None = None) -> np.ndarray:
+        k = int(self.rng.integers(len(self.objects))) if obj_index is None else obj_index
+        self.sim = self._sim_for(self.objects[k])
+        xy, yaw = sample_start(self.cfg, self.rng, self.start_scale)
+        self.sim.tracker.reset(xy, yaw, self.rng)
+        state = self.sim.tracker.robot_state()
+        self.features.reset(state, self.sim.obj.handle_corners_world, self.sim.obj.panel_corners_world, self.rng)
+        self.step_count = 0
+        self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
+        c0 = command_vector(np.zeros(10))
+        self._cmds = [c0, c0]
+        return self._observe(state)[0]
+
+    def _privileged(self, state_base_pos: np.ndarray, yaw: float) -> dict[str, np.ndarray]:
+        s, obj = self.sim, self.sim.obj
+        d = s.tracker.data
+        rot = Rotation.from_euler("z", yaw).as_matrix()
+        xi = xi_norm(obj, float(d.qpos[s.joint.qpos]))
+        alpha_b = rot.T @ alpha_now(obj, d, s.joint)
+        handle_b = rot.T @ (handle_center_now(obj, d, s.joint) - state_base_pos)
+        left, right, grip, _ = s.contacts()
+        ee_b = rot.T @ (d.site_xpos[s.tracker.ee_site] - state_base_pos)
+        return {
+            "alpha_gt": alpha_b,
+            "opening_mask": np.array([1.0 if xi > OPENING_MASK_XI else 0.0]),
+            "contact": np.array([1.0 if grip else 0.0]),
+            "privileged": np.concatenate([alpha_b, handle_b - ee_b, [xi], [float(left and right)], [float(grip)]]),
+        }
+
+    def _observe(self, state: object) -> tuple[np.ndarray, dict[str, np.ndarray]]:
+        from openheart.contracts import RobotState
+
+        assert isinstance(state, RobotState)
+        pos, yaw = self.sim.tracker.base_pose()
+        return self.features.observe(state, pos, state.base_quat_xyzw, self._privileged(pos, yaw))
+
+    def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, object]]:
+        """(obs, reward, done, time_out, info); ``info['episode']`` is set when an episode ends."""
+        s, obj = self.sim, self.sim.obj
+        tr = s.tracker
+        state0 = tr.robot_state()
+        cmd = action_to_command(action, seq=self.step_count, stamp_s=float(tr.data.time))
+        tr.step(cmd)
+        self.features.record_action(action, state0)
+        self.step_count += 1
+        d = tr.data
+        xi = xi_norm(obj, float(d.qpos[s.joint.qpos]))
+        left, right, _, coll = s.contacts()
+        c_now = command_vector(action)
+        inputs = RewardInputs(
+            xi_norm=xi,
+            p_ee=d.site_xpos[tr.ee_site].copy(),
+            p_handle=handle_center_now(obj, d, s.joint),
+            ee_dorsal_axis=d.site_xmat[tr.ee_site].reshape(3, 3)[:, 2].copy(),
+            handle_long_axis=handle_long_axis_now(obj, d, s.joint),
+            grasp=bool(left and right and cmd.gripper_close),
+            command=c_now,
+            prev_command=self._cmds[0],
+            prev2_command=self._cmds[1],
+            non_gripper_collision=coll,
+            shaping=self.shaping,
+        )
+        reward, terms = compute_rewards(inputs, self.table, self.cfg.ideal.control_dt_s)
+        self._cmds = [c_now, self._cmds[0]]
+        st = self.stats
+        for k, v in terms.items():
+            st.reward_terms[k] += v
+        st.max_xi = max(st.max_xi, xi)
+        st.steps = self.step_count
+        time_out = self.step_count >= self.cfg.max_steps
+        info: dict[str, object] = {}
+        if time_out:
+            info["episode"] = {
+                "success": float(st.max_xi >= SUCCESS_XI),
+                "open_fraction": st.max_xi,
+                "final_open_fraction": xi,
+                "object": obj.name,
+                "direction": obj.opening_direction,
+                **{f"rew_{k}": v for k, v in st.reward_terms.items()},
+            }
+            obs = self.reset()
+        else:
+            obs = self._observe(tr.robot_state())[0]
+        return obs, reward, time_out, time_out, info
+
+
+class BatchEnv:
+    """Several :class:`OpeningEnv` stepped in sequence (one worker process)."""
+
+    def __init__(self, objects: list[Articulated], cfg: EnvConfig, num_envs: int, seed: int) -> None:
+        ik = ArmIK()
+        self.envs = [OpeningEnv(objects, cfg, seed * 1000 + i, ik) for i in range(num_envs)]
+        self.layout = self.envs[0].features.layout
+
+    def reset(self) -> np.ndarray:
+        # Spread the episodes' phases so resets do not all happen on the same step.
+        out = []
+        for e in self.envs:
+            out.append(e.reset())
+        return np.stack(out)
+
+    def set_curriculum(self, shaping: float, start_scale: float) -> None:
+        for e in self.envs:
+            e.shaping, e.start_scale = shaping, start_scale
+
+    def desync(self) -> None:
+        """Start each env at a random point of its first episode (spread the resets)."""
+        for e in self.envs:
+            e.step_count = int(e.rng.integers(0, e.cfg.max_steps))
+
+    def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[dict]]:
+        obs, rew, done, tout, eps = [], [], [], [], []
+        for e, a in zip(self.envs, actions):
+            o, r, d, t, info = e.step(a)
+            obs.append(o)
+            rew.append(r)
+            done.append(d)
+            tout.append(t)
+            if "episode" in info:
+                eps.append(info["episode"])
+        return np.stack(obs), np.array(rew, np.float32), np.array(done), np.array(tout), eps
+
+
+GRIPPER_BODIES = _GRIPPER_BODIES
+__all__ = ["BatchEnv", "EnvConfig", "OpeningEnv", "sample_start", "spec"]

@@ -1,0 +1,207 @@
+"""The planner's networks: beta-VAE history encoder, ArtIEst, actor and critic (ELU everywhere).
+
+:class:`PlannerModel` wires them on the flat observation (:class:`planner.observations.ObsLayout`):
+
+* history (25 x proprio) -> beta-VAE encoder -> latent z (mean used by the actor);
+  the decoder reconstructs the last proprioception;
+* ArtIEst: ``alpha_ext = f_ext(SAFE handle ++ panel, orientation, EE pose)``,
+  ``alpha_prop = f_prop(proprio, z, SAFE handle ++ panel)``,
+  ``gamma = sigmoid(f_gate(z, alpha_ext, alpha_prop))``,
+  ``alpha_mix = (1 - gamma) alpha_ext + gamma alpha_prop``;
+  variants: ``"mono"`` (one estimator on all inputs), ``"ext_only"`` (no proprioceptive estimator);
+* actor input: proprio, z, SAFE handle, alpha_mix, EE-to-handle vector, heading;
+* critic input: the actor's plus the privileged group.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import torch
+from torch import nn
+
+from planner.observations import ACTION_DIM, HISTORY_LEN, PRIVILEGED_DIM, PROPRIO_DIM, ObsLayout
+
+ARTIEST_MODES = ("gated", "mono", "ext_only")
+#: EE position (3) + rotation columns (6) inside the proprioception vector.
+EE_POSE_IN_PROPRIO = slice(30, 39)
+
+
+def mlp(n_in: int, hidden: tuple[int, ...], n_out: int) -> nn.Sequential:
+    layers: list[nn.Module] = []
+    d = n_in
+    for h in hidden:
+        layers += [nn.Linear(d, h), nn.ELU()]
+        d = h
+    layers.append(nn.Linear(d, n_out))
+    return nn.Sequential(*layers)
+
+
+@dataclass(frozen=True)
+class ModelConfig:
+    """Attributes: layer sizes, latent size, beta, ArtIEst variant, initial action std."""
+
+    latent_dim: int = 16
+    vae_encoder: tuple[int, ...] = (256, 128)
+    vae_decoder: tuple[int, ...] = (64, 128)
+    vae_beta: float = 0.01
+    artiest_hidden: tuple[int, ...] = (128, 64)
+    gate_hidden: tuple[int, ...] = (64,)
+    artiest_mode: str = "gated"
+    actor_hidden: tuple[int, ...] = (256, 128, 64)
+    critic_hidden: tuple[int, ...] = (256, 128, 64)
+    init_std: float = 0.6
+    extra: dict[str, float] = field(default_factory=dict)
+
+
+class EmpiricalNormalizer(nn.Module):
+    """Running mean / std of the flat observation (as rsl_rl's), frozen in eval mode."""
+
+    def __init__(self, dim: int, eps: float = 1e-2) -> None:
+        super().__init__()
+        self.register_buffer("mean", torch.zeros(dim))
+        self.register_buffer("var", torch.ones(dim))
+        self.register_buffer("count", torch.zeros(()))
+        self.eps = eps
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return (x - self.mean) / torch.sqrt(self.var + self.eps)
+
+    @torch.no_grad()
+    def update(self, x: torch.Tensor) -> None:
+        n = x.shape[0]
+        m, v = x.mean(0), x.var(0, unbiased=False)
+        tot = self.count + n
+        delta = m - self.mean
+        self.mean += delta * n / tot
+        self.var = (self.var * self.count + v * n + delta**2 * self.count * n / tot) / tot
+        self.count = tot
+
+
+class HistoryVAE(nn.Module):
+    def __init__(self, cfg: ModelConfig) -> None:
+        super().__init__()
+        self.enc = mlp(HISTORY_LEN * PROPRIO_DIM, cfg.vae_encoder, 2 * cfg.latent_dim)
+        self.dec = mlp(cfg.latent_dim, cfg.vae_decoder, PROPRIO_DIM)
+        self.latent_dim = cfg.latent_dim
+
+    def encode(self, hist: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        mu, logvar = self.enc(hist).chunk(2, dim=-1)
+        return mu, logvar.clamp(-8.0, 4.0)
+
+    def loss(self, hist: torch.Tensor, last: torch.Tensor, beta: float) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """beta-VAE loss: reconstruction MSE of the last proprioception + beta KL(q(z|h) || N(0, I))."""
+        mu, logvar = self.encode(hist)
+        z = mu + torch.randn_like(mu) * torch.exp(0.5 * logvar)
+        recon = nn.functional.mse_loss(self.dec(z), last)
+        kl = -0.5 * torch.mean(torch.sum(1 + logvar - mu**2 - logvar.exp(), dim=-1))
+        return recon + beta * kl, {"vae_recon": recon.detach(), "vae_kl": kl.detach()}
+
+
+@dataclass
+class ArtiestOut:
+    alpha_ext: torch.Tensor
+    alpha_prop: torch.Tensor
+    gamma: torch.Tensor
+    alpha_mix: torch.Tensor
+
+
+class ArtIEst(nn.Module):
+    def __init__(self, cfg: ModelConfig, safe_dim: int) -> None:
+        super().__init__()
+        if cfg.artiest_mode not in ARTIEST_MODES:
+            raise ValueError(f"artiest_mode must be one of {ARTIEST_MODES}")
+        self.mode = cfg.artiest_mode
+        ext_in = 2 * safe_dim + 5 + 9
+        prop_in = PROPRIO_DIM + cfg.latent_dim + 2 * safe_dim
+        if self.mode == "mono":
+            self.ext = mlp(prop_in + 5, cfg.artiest_hidden, 3)
+        else:
+            self.ext = mlp(ext_in, cfg.artiest_hidden, 3)
+        if self.mode == "gated":
+            self.prop = mlp(prop_in, cfg.artiest_hidden, 3)
+            self.gate = mlp(cfg.latent_dim + 6, cfg.gate_hidden, 1)
+
+    def forward(
+        self, proprio: torch.Tensor, z: torch.Tensor, safe: torch.Tensor, orient: torch.Tensor, ee_pose: torch.Tensor
+    ) -> ArtiestOut:
+        if self.mode == "mono":
+            a = self.ext(torch.cat([proprio, z, safe, orient], -1))
+            zero = torch.zeros_like(a[..., :1])
+            return ArtiestOut(a, a, zero, a)
+        a_ext = self.ext(torch.cat([safe, orient, ee_pose], -1))
+        if self.mode == "ext_only":
+            zero = torch.zeros_like(a_ext[..., :1])
+            return ArtiestOut(a_ext, a_ext, zero, a_ext)
+        a_prop = self.prop(torch.cat([proprio, z, safe], -1))
+        gamma = torch.sigmoid(self.gate(torch.cat([z, a_ext, a_prop], -1)))
+        return ArtiestOut(a_ext, a_prop, gamma, (1 - gamma) * a_ext + gamma * a_prop)
+
+
+def artiest_loss(out: ArtiestOut, alpha_gt: torch.Tensor, opening_mask: torch.Tensor, mode: str) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+    """MSE of every estimate to the GT alpha; the proprioceptive head only where ``opening_mask`` is 1.
+
+    Args:
+        out: the estimates, each (B, 3).
+        alpha_gt: (B, 3) ground truth.
+        opening_mask: (B,) 1 while the object is opening, else 0.
+    """
+    ext = ((out.alpha_ext - alpha_gt) ** 2).sum(-1).mean()
+    logs = {"artiest_ext_mse": ext.detach()}
+    loss = ext
+    if mode == "gated":
+        m = opening_mask.float()
+        prop = (((out.alpha_prop - alpha_gt) ** 2).sum(-1) * m).sum() / m.sum().clamp(min=1.0)
+        mix = ((out.alpha_mix - alpha_gt) ** 2).sum(-1).mean()
+        loss = loss + prop + mix
+        logs.update({"artiest_prop_mse": prop.detach(), "artiest_mix_mse": mix.detach()})
+    return loss, logs
+
+
+def direction_error_rad(est: torch.Tensor, gt: torch.Tensor) -> torch.Tensor:
+    """(B,) angle between estimated and true alpha [rad]."""
+    c = (est * gt).sum(-1) / (est.norm(dim=-1) * gt.norm(dim=-1)).clamp(min=1e-8)
+    return torch.arccos(c.clamp(-1.0, 1.0))
+
+
+class PlannerModel(nn.Module):
+    """Normaliser + VAE + ArtIEst + Gaussian actor + critic on the flat observation."""
+
+    def __init__(self, cfg: ModelConfig, layout: ObsLayout) -> None:
+        super().__init__()
+        self.cfg, self.layout = cfg, layout
+        self.sl = layout.slices()
+        self.normalizer = EmpiricalNormalizer(layout.dim)
+        self.vae = HistoryVAE(cfg)
+        self.artiest = ArtIEst(cfg, layout.safe_dim)
+        actor_in = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
+        self.actor = mlp(actor_in, cfg.actor_hidden, ACTION_DIM)
+        self.critic = mlp(actor_in + PRIVILEGED_DIM + 1, cfg.critic_hidden, 1)
+        self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(torch.log(torch.tensor(cfg.init_std)))))
+
+    def groups(self, obs: torch.Tensor) -> dict[str, torch.Tensor]:
+        n = self.normalizer(obs)
+        return {k: n[..., s] for k, s in self.sl.items()} | {"raw_" + k: obs[..., s] for k, s in self.sl.items()}
+
+    def features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, ArtiestOut, dict[str, torch.Tensor]]:
+        """(actor input, critic input, ArtIEst outputs, groups)."""
+        g = self.groups(obs)
+        mu, _ = self.vae.encode(g["history"])
+        safe = torch.cat([g["safe_handle"], g["safe_panel"]], -1)
+        ee_pose = g["proprio"][..., EE_POSE_IN_PROPRIO]
+        art = self.artiest(g["proprio"], mu.detach(), safe, g["orientation"], ee_pose)
+        actor_in = torch.cat(
+            [g["proprio"], mu, g["safe_handle"], art.alpha_mix.detach(), g["ee_to_handle"], g["heading"]], -1
+        )
+        critic_in = torch.cat([actor_in.detach(), g["privileged"], g["contact"]], -1)
+        return actor_in, critic_in, art, g
+
+    def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:
+        mean = self.actor(actor_in)
+        return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
+
+    @torch.no_grad()
+    def act(self, obs: torch.Tensor, deterministic: bool = False) -> tuple[torch.Tensor, ArtiestOut]:
+        actor_in, _, art, _ = self.features(obs)
+        dist = self.distribution(actor_in)
+        return (dist.mean if deterministic else dist.sample()), art

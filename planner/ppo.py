@@ -1,0 +1,224 @@
+"""PPO with the beta-VAE and ArtIEst losses (rsl_rl's algorithm, extended).
+
+The update follows rsl_rl's ``PPO`` (clipped surrogate, clipped value loss,
+entropy bonus, GAE, KL-adaptive learning rate, grad-norm clipping) and adds, on
+each mini-batch, the history encoder's beta-VAE loss (same optimiser as the
+actor: the paper adapts its learning rate with the actor's) and the ArtIEst MSE
+losses (own Adam at a fixed 5e-4). The algorithm does no I/O: :meth:`update`
+returns a dict of losses.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import torch
+from torch import nn
+
+from planner.networks import PlannerModel, artiest_loss
+from planner.observations import PROPRIO_DIM
+
+
+@dataclass(frozen=True)
+class PPOConfig:
+    """rsl_rl / legged_gym defaults unless noted."""
+
+    num_learning_epochs: int = 5
+    num_mini_batches: int = 4
+    clip_param: float = 0.2
+    gamma: float = 0.99
+    lam: float = 0.95
+    value_loss_coef: float = 1.0
+    entropy_coef: float = 0.005
+    learning_rate: float = 1e-3
+    max_grad_norm: float = 1.0
+    desired_kl: float = 0.01
+    artiest_learning_rate: float = 5e-4
+    vae_loss_coef: float = 1.0
+
+
+@dataclass
+class Transition:
+    """One step of every env (tensors with leading dim = number of envs)."""
+
+    obs: torch.Tensor
+    actions: torch.Tensor
+    log_prob: torch.Tensor
+    values: torch.Tensor
+    mean: torch.Tensor
+    std: torch.Tensor
+    rewards: torch.Tensor
+    dones: torch.Tensor
+
+
+@dataclass
+class Batch:
+    obs: torch.Tensor
+    actions: torch.Tensor
+    old_log_prob: torch.Tensor
+    old_mean: torch.Tensor
+    old_std: torch.Tensor
+    values: torch.Tensor
+    advantages: torch.Tensor
+    returns: torch.Tensor
+
+
+class RolloutStorage:
+    """Fixed-size on-policy buffer of ``num_steps`` x ``num_envs`` transitions."""
+
+    def __init__(self, num_steps: int, num_envs: int, obs_dim: int, action_dim: int) -> None:
+        t, e = num_steps, num_envs
+        self.obs = torch.zeros(t, e, obs_dim)
+        self.actions = torch.zeros(t, e, action_dim)
+        self.log_prob = torch.zeros(t, e)
+        self.values = torch.zeros(t, e)
+        self.mean = torch.zeros(t, e, action_dim)
+        self.std = torch.zeros(t, e, action_dim)
+        self.rewards = torch.zeros(t, e)
+        self.dones = torch.zeros(t, e)
+        self.returns = torch.zeros(t, e)
+        self.advantages = torch.zeros(t, e)
+        self.step = 0
+        self.num_steps, self.num_envs = t, e
+
+    def add(self, tr: Transition) -> None:
+        if self.step >= self.num_steps:
+            raise RuntimeError("rollout storage is full; call clear() after the update")
+        i = self.step
+        self.obs[i], self.actions[i], self.log_prob[i] = tr.obs, tr.actions, tr.log_prob
+        self.values[i], self.mean[i], self.std[i] = tr.values, tr.mean, tr.std
+        self.rewards[i], self.dones[i] = tr.rewards, tr.dones
+        self.step += 1
+
+    def clear(self) -> None:
+        self.step = 0
+
+    def compute_returns(self, last_values: torch.Tensor, gamma: float, lam: float) -> None:
+        """GAE: ``delta_t = r_t + gamma (1 - d_t) V_{t+1} - V_t``, ``A_t = delta_t + gamma lam (1 - d_t) A_{t+1}``."""
+        adv = torch.zeros(self.num_envs)
+        for t in reversed(range(self.num_steps)):
+            next_v = last_values if t == self.num_steps - 1 else self.values[t + 1]
+            not_done = 1.0 - self.dones[t]
+            delta = self.rewards[t] + not_done * gamma * next_v - self.values[t]
+            adv = delta + not_done * gamma * lam * adv
+            self.returns[t] = adv + self.values[t]
+        self.advantages = self.returns - self.values
+
+    def mini_batches(self, num_mini_batches: int, epochs: int, generator: torch.Generator | None = None):
+        n = self.num_steps * self.num_envs
+        size = n // num_mini_batches
+        adv = self.advantages.flatten()
+        adv = (adv - adv.mean()) / (adv.std() + 1e-8)
+        flat = {
+            "obs": self.obs.flatten(0, 1),
+            "actions": self.actions.flatten(0, 1),
+            "old_log_prob": self.log_prob.flatten(),
+            "old_mean": self.mean.flatten(0, 1),
+            "old_std": self.std.flatten(0, 1),
+            "values": self.values.flatten(),
+            "advantages": adv,
+            "returns": self.returns.flatten(),
+        }
+        for _ in range(epochs):
+            perm = torch.randperm(n, generator=generator)
+            for k in range(num_mini_batches):
+                idx = perm[k * size : (k + 1) * size]
+                yield Batch(**{name: v[idx] for name, v in flat.items()})
+
+
+class PPO:
+    """The learner: acts, stores transitions, updates the model."""
+
+    def __init__(self, model: PlannerModel, cfg: PPOConfig, num_steps: int, num_envs: int) -> None:
+        self.model, self.cfg = model, cfg
+        main = [*model.vae.parameters(), *model.actor.parameters(), *model.critic.parameters(), model.log_std]
+        self.optimizer = torch.optim.Adam(main, lr=cfg.learning_rate)
+        self.artiest_optimizer = torch.optim.Adam(model.artiest.parameters(), lr=cfg.artiest_learning_rate)
+        self.learning_rate = cfg.learning_rate
+        self.storage = RolloutStorage(num_steps, num_envs, model.layout.dim, model.log_std.numel())
+
+    @torch.no_grad()
+    def act(self, obs: torch.Tensor) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        actor_in, critic_in, art, _ = self.model.features(obs)
+        dist = self.model.distribution(actor_in)
+        a = dist.sample()
+        self._pending = dict(
+            obs=obs, actions=a, log_prob=dist.log_prob(a).sum(-1), values=self.model.critic(critic_in).squeeze(-1),
+            mean=dist.mean, std=dist.stddev,
+        )
+        return a, {"alpha_mix": art.alpha_mix, "alpha_ext": art.alpha_ext, "alpha_prop": art.alpha_prop, "gamma": art.gamma}
+
+    def process_env_step(self, rewards: torch.Tensor, dones: torch.Tensor, time_outs: torch.Tensor) -> None:
+        p = self._pending
+        # Bootstrap on time-outs (rsl_rl): the episode was cut, not finished.
+        r = rewards + self.cfg.gamma * p["values"] * time_outs.float()
+        self.storage.add(Transition(rewards=r, dones=dones.float(), **p))
+
+    @torch.no_grad()
+    def compute_returns(self, last_obs: torch.Tensor) -> None:
+        _, critic_in, _, _ = self.model.features(last_obs)
+        self.storage.compute_returns(self.model.critic(critic_in).squeeze(-1), self.cfg.gamma, self.cfg.lam)
+
+    def update(self) -> dict[str, float]:
+        c, m = self.cfg, self.model
+        sums: dict[str, float] = {}
+        n = 0
+        for b in self.storage.mini_batches(c.num_mini_batches, c.num_learning_epochs):
+            actor_in, critic_in, art, g = m.features(b.obs)
+            dist = m.distribution(actor_in)
+            log_prob = dist.log_prob(b.actions).sum(-1)
+            entropy = dist.entropy().sum(-1).mean()
+            with torch.no_grad():
+                kl = (
+                    torch.log(dist.stddev / b.old_std)
+                    + (b.old_std**2 + (b.old_mean - dist.mean) ** 2) / (2.0 * dist.stddev**2)
+                    - 0.5
+                ).sum(-1).mean()
+                if kl > c.desired_kl * 2.0:
+                    self.learning_rate = max(1e-5, self.learning_rate / 1.5)
+                elif 0.0 < kl < c.desired_kl / 2.0:
+                    self.learning_rate = min(1e-2, self.learning_rate * 1.5)
+                for pg in self.optimizer.param_groups:
+                    pg["lr"] = self.learning_rate
+            ratio = torch.exp(log_prob - b.old_log_prob)
+            surrogate = torch.max(-b.advantages * ratio, -b.advantages * ratio.clamp(1 - c.clip_param, 1 + c.clip_param)).mean()
+            values = m.critic(critic_in).squeeze(-1)
+            v_clipped = b.values + (values - b.values).clamp(-c.clip_param, c.clip_param)
+            value_loss = torch.max((values - b.returns) ** 2, (v_clipped - b.returns) ** 2).mean()
+            hist = g["history"]
+            vae_loss, vae_logs = m.vae.loss(hist, hist[..., -PROPRIO_DIM:], m.cfg.vae_beta)
+            loss = surrogate + c.value_loss_coef * value_loss - c.entropy_coef * entropy + c.vae_loss_coef * vae_loss
+            a_loss, a_logs = artiest_loss(art, g["raw_alpha_gt"], g["raw_opening_mask"].squeeze(-1), m.artiest.mode)
+            self.optimizer.zero_grad()
+            self.artiest_optimizer.zero_grad()
+            (loss + a_loss).backward()
+            nn.utils.clip_grad_norm_([p for grp in self.optimizer.param_groups for p in grp["params"]], c.max_grad_norm)
+            nn.utils.clip_grad_norm_(m.artiest.parameters(), c.max_grad_norm)
+            self.optimizer.step()
+            self.artiest_optimizer.step()
+            logs = {
+                "surrogate": surrogate.detach(), "value": value_loss.detach(), "entropy": entropy.detach(),
+                "vae": vae_loss.detach(), "artiest": a_loss.detach(), "kl": kl, **vae_logs, **a_logs,
+            }
+            for k, v in logs.items():
+                sums[k] = sums.get(k, 0.0) + float(v)
+            n += 1
+        m.normalizer.update(self.storage.obs.flatten(0, 1))
+        self.storage.clear()
+        out = {k: v / max(n, 1) for k, v in sums.items()}
+        out["learning_rate"] = self.learning_rate
+        return out
+
+    def state_dict(self) -> dict:
+        return {
+            "model": self.model.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "artiest_optimizer": self.artiest_optimizer.state_dict(),
+            "learning_rate": self.learning_rate,
+        }
+
+    def load_state_dict(self, d: dict) -> None:
+        self.model.load_state_dict(d["model"])
+        self.optimizer.load_state_dict(d["optimizer"])
+        self.artiest_optimizer.load_state_dict(d["artiest_optimizer"])
+        self.learning_rate = float(d["learning_rate"])
