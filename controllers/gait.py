@@ -18,6 +18,7 @@ the measured base velocity and the commanded yaw rate.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -147,7 +148,7 @@ def swing_reference(
         swing_s: swing duration [s].
         height_m: apex height above the straight line [m].
     """
-    s = float(np.clip(progress, 0.0, 1.0))
+    s = min(max(float(progress), 0.0), 1.0)
     ds = 1.0 / swing_s
     b, db, ddb = 3 * s**2 - 2 * s**3, 6 * s - 6 * s**2, 6 - 12 * s
     bump = 16 * height_m * s**2 * (1 - s) ** 2
@@ -197,7 +198,7 @@ def foothold(
     k = config.capture_gain_s if config.capture_gain_s is not None else np.sqrt(height_m / GRAVITY_MPS2)
     hip_td = base_pos_world[:2] + base_vel_world[:2] * time_to_touchdown_s + r_hip
     step = 0.5 * config.stance_s * v_hip_cmd + k * (v_hip - v_hip_cmd)
-    n = float(np.linalg.norm(step))
+    n = math.hypot(step[0], step[1])
     if n > config.max_step_m:
         step *= config.max_step_m / n
     xy = hip_td + step

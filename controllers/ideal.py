@@ -37,7 +37,14 @@ from robots.description import mjcf_path
 _LEG_BODIES = tuple(f"{leg}_{part}" for leg in spec.LEG_NAMES for part in ("hip", "hip_rotor"))
 
 #: Position-servo gains per arm joint: kp [N m/rad], kv [N m s/rad].
-_ARM_KP = {"waist": 60.0, "shoulder": 120.0, "elbow": 100.0, "forearm_roll": 30.0, "wrist_angle": 30.0, "wrist_rotate": 15.0}
+_ARM_KP = {
+    "waist": 60.0,
+    "shoulder": 120.0,
+    "elbow": 100.0,
+    "forearm_roll": 30.0,
+    "wrist_angle": 30.0,
+    "wrist_rotate": 15.0,
+}
 _ARM_KV = {"waist": 2.0, "shoulder": 3.0, "elbow": 3.0, "forearm_roll": 0.6, "wrist_angle": 0.6, "wrist_rotate": 0.3}
 _FINGER_KP = 800.0  # [N/m]
 _FINGER_OPEN_M, _FINGER_CLOSED_M = 0.057, 0.021
@@ -74,7 +81,9 @@ class IdealConfig:
     def __post_init__(self) -> None:
         n = self.control_dt_s / self.physics_dt_s
         if abs(n - round(n)) > 1e-9 or round(n) < 1:
-            raise ConfigError(f"control_dt_s {self.control_dt_s} must be a whole multiple of physics_dt_s {self.physics_dt_s}")
+            raise ConfigError(
+                f"control_dt_s {self.control_dt_s} must be a whole multiple of physics_dt_s {self.physics_dt_s}"
+            )
 
     @property
     def substeps(self) -> int:
@@ -230,6 +239,17 @@ class ArmIK:
         return q
 
 
+def _quat_to_matrix(q: np.ndarray) -> np.ndarray:
+    x, y, z, w = (float(v) for v in q)
+    return np.array(
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+        ]
+    )
+
+
 @dataclass
 class _EpisodeParams:
     lag_s: float = 0.04
@@ -324,7 +344,7 @@ class IdealTracker:
         f[3:7] += a * (qt - f[3:7])
         f[3:7] /= np.linalg.norm(f[3:7])
         p_t = f[:3] + prm.ee_offset_m + self._rng.normal(0.0, c.ee_noise_m, 3)
-        r_t = Rotation.from_quat(f[3:7]).as_matrix()
+        r_t = _quat_to_matrix(f[3:7])
         q_arm = self.data.qpos[self._arm_qpos]
         self._arm_target = self.ik.solve(self._arm_target * 0.5 + q_arm * 0.5, p_t, r_t, c.ik_iters)
         self.data.ctrl[self._arm_act] = self._arm_target
@@ -344,10 +364,8 @@ class IdealTracker:
     def robot_state(self, seq: int = 0) -> RobotState:
         """The state in the contract's convention (legs reported at the standing pose)."""
         pos, yaw = self.base_pose()
-        quat = Rotation.from_euler("z", yaw).as_quat()
-        q = np.concatenate(
-            [pos, quat, self._legs_q, self.data.qpos[self._arm_qpos], self.data.qpos[self._finger_qpos]]
-        )
+        quat = np.array([0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)])
+        q = np.concatenate([pos, quat, self._legs_q, self.data.qpos[self._arm_qpos], self.data.qpos[self._finger_qpos]])
         vb = self.data.qvel[self._base_dof]
         cy, sy = np.cos(yaw), np.sin(yaw)
         v_body = np.array([cy * vb[0] + sy * vb[1], -sy * vb[0] + cy * vb[1], 0.0])

@@ -16,24 +16,29 @@ from :mod:`robots.spec` (the arm's are large), passed as Placo's
 mass matrix as rotor inertia. The output is pure torque (no joint PD on top);
 the gripper finger is driven by :mod:`controllers.gripper` instead of the QP.
 
-Tasks (soft unless stated; weights in [cost] / [task acceleration unit]^2):
+Tasks (defaults of :class:`WbcConfig`; kp [1/s^2], kd [1/s], weight [cost] / [task unit / s^2]^2):
 
-==================  =====================================  ======  =====  ======
-task                frame / target                         kp      kd     weight
-==================  =====================================  ======  =====  ======
-stance feet         zero foot acceleration (hard)          0       see    hard
-swing feet          swing trajectory (world)               see     see    see
-trunk position      integrated command (x, y), height (z)  see     see    see
-trunk orientation   roll = pitch = 0, integrated yaw       see     see    see
-EE pose             command, heading frame -> world        see     see    see
-posture             nominal stance + folded arm            see     see    see
-==================  =====================================  ======  =====  ======
+==================  =====================================  =====  ====  ======
+task                target                                 kp     kd    weight
+==================  =====================================  =====  ====  ======
+stance feet         touch-down point (world)               100    20    hard
+swing feet          swing trajectory (world)               900    60    10
+trunk position      integrated command (x, y), height (z)  400    40    10
+trunk orientation   roll = pitch = 0, integrated yaw       400    40    10
+EE position         command, heading frame -> world        900    60    10
+EE orientation      command, heading frame -> world        400    40    1
+leg posture         nominal stance joints                  100    20    1e-3
+arm posture         folded arm joints                      25     10    1e-3
+joint torques       0                                      -      -     1e-5 / [N m]^2
+contact forces      0 (tangential: extra 1e-4)             -      -     1e-6 / [N]^2
+==================  =====================================  =====  ====  ======
 
 (the figures live in :class:`WbcConfig`; ``docs/controller.md`` lists them).
 """
 
 from __future__ import annotations
 
+import math
 import time
 from dataclasses import dataclass, field
 
@@ -110,14 +115,14 @@ class WbcConfig:
     control_dt_s: float = 0.002
     trunk_height_m: float | None = None
     friction_mu: float = 0.6
-    trunk_position: TaskGains = TaskGains(kp=400.0, kd=40.0, weight=10.0)
-    trunk_orientation: TaskGains = TaskGains(kp=400.0, kd=40.0, weight=10.0)
+    trunk_position: TaskGains = TaskGains(kp=400.0, kd=40.0, weight=100.0)
+    trunk_orientation: TaskGains = TaskGains(kp=400.0, kd=40.0, weight=100.0)
     ee_position: TaskGains = TaskGains(kp=900.0, kd=60.0, weight=10.0)
     ee_orientation: TaskGains = TaskGains(kp=400.0, kd=40.0, weight=1.0)
     swing_foot: TaskGains = TaskGains(kp=900.0, kd=60.0, weight=10.0)
     stance_foot: TaskGains = TaskGains(kp=100.0, kd=20.0, weight=0.0)
     leg_posture: TaskGains = TaskGains(kp=100.0, kd=20.0, weight=1e-3)
-    arm_posture: TaskGains = TaskGains(kp=25.0, kd=10.0, weight=1e-3)
+    arm_posture: TaskGains = TaskGains(kp=25.0, kd=10.0, weight=0.05)
     torque_weight: float = 1e-5
     force_weight: float = 1e-6
     tangential_force_weight: float = 1e-4
@@ -333,7 +338,7 @@ class WholeBodyQP:
         w = _limit_norm(pin.log3(R_old.T @ _quat_xyzw_to_matrix(command.ee_quat_xyzw)), cfg.ee_max_rate_radps * dt)
         R_new = R_old @ pin.exp3(w)
         lead = pin.log3(R_ee_h.T @ R_new)
-        if np.linalg.norm(lead) > cfg.ee_max_lead_rad:
+        if _norm(lead) > cfg.ee_max_lead_rad:
             R_new = R_ee_h @ pin.exp3(_limit_norm(lead, cfg.ee_max_lead_rad))
         omega_ref_h = R_old @ w / dt
         self._ee_ref_p, self._ee_ref_R = p_new, R_new
@@ -343,7 +348,7 @@ class WholeBodyQP:
         p_rel_w = R_wh @ p_new
         self._ee_pos.target_world = q[:3] + p_rel_w
         self._ee_pos.dtarget_world = (
-            np.array([v_world[0], v_world[1], 0.0]) + np.cross(omega_frame, p_rel_w) + R_wh @ v_ref_h
+            np.array([v_world[0] - wz * p_rel_w[1], v_world[1] + wz * p_rel_w[0], 0.0]) + R_wh @ v_ref_h
         )
         self._ee_ori.R_world_frame = R_wh @ R_new
         self._ee_ori.omega_world = omega_frame + R_wh @ omega_ref_h
@@ -387,18 +392,18 @@ class WholeBodyQP:
         cmd_v = command.base_vel
         wz = float(cmd_v[2])
 
-        speed = float(np.hypot(cmd_v[0], cmd_v[1]) + 0.3 * abs(wz))
+        speed = math.hypot(cmd_v[0], cmd_v[1]) + 0.3 * abs(wz)
         self._scheduler.advance(dt, speed > cfg.gait.start_speed)
         walking = self._scheduler.walking
 
         # Trunk reference: the command integrated, held within reach of the measured trunk.
         yaw_lead = _wrap(self._yaw_ref + wz * dt - yaw)
-        self._yaw_ref = yaw + float(np.clip(yaw_lead, -cfg.max_ref_lead_rad, cfg.max_ref_lead_rad))
+        self._yaw_ref = yaw + min(max(yaw_lead, -cfg.max_ref_lead_rad), cfg.max_ref_lead_rad)
         R_ref = rot_z(self._yaw_ref)
         v_ref_world = R_ref @ np.array([cmd_v[0], cmd_v[1], 0.0])
         self._p_ref[:2] += v_ref_world[:2] * dt
         lead = self._p_ref[:2] - q[:2]
-        n = float(np.linalg.norm(lead))
+        n = _norm(lead)
         if n > cfg.max_ref_lead_m:
             self._p_ref[:2] = q[:2] + lead * (cfg.max_ref_lead_m / n)
         self._p_ref[2] = self._height_m
@@ -445,9 +450,7 @@ class WholeBodyQP:
                     cfg.gait,
                     self._height_m,
                 )
-                ref = swing_reference(
-                    self._liftoff[k], p_td, leg.progress, cfg.gait.swing_s, cfg.gait.swing_height_m
-                )
+                ref = swing_reference(self._liftoff[k], p_td, leg.progress, cfg.gait.swing_s, cfg.gait.swing_height_m)
                 task.target_world = ref.pos
                 task.dtarget_world = ref.vel
                 task.ddtarget_world = ref.acc
@@ -476,7 +479,7 @@ class WholeBodyQP:
         qd_finger = float(v[6 + _LEFT_FINGER_JOINT])
         f_finger = gripper_force(command.gripper_close, float(q[7 + _LEFT_FINGER_JOINT]), qd_finger, cfg.gripper)
         f_finger += self._damping[6 + _LEFT_FINGER_JOINT] * qd_finger
-        tau[_LEFT_FINGER_ACT] = np.clip(f_finger, -cfg.gripper.max_force_n, cfg.gripper.max_force_n)
+        tau[_LEFT_FINGER_ACT] = min(max(f_finger, -cfg.gripper.max_force_n), cfg.gripper.max_force_n)
         self._tau_prev = tau
         out = JointCommand(tau_ff=tau, stamp_s=state.stamp_s, seq=state.seq)
         self.last_info = StepInfo(
@@ -486,9 +489,13 @@ class WholeBodyQP:
 
 
 def _limit_norm(x: np.ndarray, max_norm: float) -> np.ndarray:
-    n = float(np.linalg.norm(x))
+    n = _norm(x)
     return x * (max_norm / n) if n > max_norm else x
 
 
+def _norm(x: np.ndarray) -> float:
+    return math.sqrt(float(x @ x))
+
+
 def _wrap(a: float) -> float:
-    return float((a + np.pi) % (2 * np.pi) - np.pi)
+    return (a + math.pi) % (2 * math.pi) - math.pi

@@ -69,7 +69,7 @@ ALPHA_PERP_TOL = 0.02  # |cos| between alpha and the joint axis
 MIN_ALPHA_NORM_M = 0.02  # a revolute handle this close to its axis cannot be levered
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class Cuboid:
     """An oriented box: ``centre`` (3,) [m], ``rotation`` (3, 3) (columns = box axes), ``half_extents`` (3,) [m].
 
@@ -101,21 +101,21 @@ def cuboid_of(corners: np.ndarray, what: str = "corners", tol_m: float = CUBOID_
     """Recover the box from its 8 corners (any order); raises ``ValueError`` naming the flaw."""
     c = np.asarray(corners, dtype=float)
     centre = c.mean(axis=0)
-    # Three edges leave corner 0 towards its three nearest corners; a box has them orthogonal.
-    d = np.linalg.norm(c - c[0], axis=1)
-    order = np.argsort(d)
-    edges = c[order[1:4]] - c[0]
-    lengths = np.linalg.norm(edges, axis=1)
-    if np.any(lengths < 1e-6):
+    if np.min(np.linalg.norm(c[:, None, :] - c[None, :, :], axis=2) + np.eye(8)) < 1e-6:
         raise ValueError(f"{what}: two corners coincide (a cuboid needs 8 distinct corners)")
-    units = edges / lengths[:, None]
-    gram = np.abs(units @ units.T - np.eye(3))
-    if gram.max() > 0.02:
-        raise ValueError(f"{what}: the edges at corner 0 are not perpendicular; not a rectangular cuboid")
-    expected = np.array([c[0] + np.array(s) @ edges for s in itertools.product((0.0, 1.0), repeat=3)])
-    # Every corner must match one expected corner.
-    gaps = np.linalg.norm(c[:, None, :] - expected[None, :, :], axis=2)
-    if gaps.min(axis=1).max() > tol_m or gaps.min(axis=0).max() > tol_m:
+    # A box has three mutually perpendicular edges at corner 0, and every corner is
+    # corner 0 plus a subset of them; try each triple of the other corners.
+    for triple in itertools.combinations(range(1, 8), 3):
+        edges = c[list(triple)] - c[0]
+        lengths = np.linalg.norm(edges, axis=1)
+        units = edges / lengths[:, None]
+        if np.abs(units @ units.T - np.eye(3)).max() > 0.02:
+            continue
+        expected = np.array([c[0] + np.array(s) @ edges for s in itertools.product((0.0, 1.0), repeat=3)])
+        gaps = np.linalg.norm(c[:, None, :] - expected[None, :, :], axis=2)
+        if gaps.min(axis=1).max() <= tol_m and gaps.min(axis=0).max() <= tol_m:
+            break
+    else:
         raise ValueError(f"{what}: the 8 points do not form a rectangular cuboid (tolerance {tol_m * 1e3:.0f} mm)")
     idx = np.argsort(-lengths)
     rot = units[idx].T
@@ -130,7 +130,7 @@ def _frozen(a: np.ndarray) -> np.ndarray:
     return a
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class JointAnnotation:
     """The one joint that moves the part.
 
@@ -160,7 +160,7 @@ class JointAnnotation:
         return float(self.limits[1] - self.limits[0])
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class ObjectAnnotation:
     """Everything known about an object besides its model (world frame, closed state).
 
@@ -336,7 +336,9 @@ def parse_annotation(raw: Mapping[str, Any], source: str, base_dir: Path) -> Obj
     if joint.type == "prismatic" and direction != "out":
         raise f.fail("category.opening_direction", f"a prismatic joint opens 'out', got {direction!r}")
     if joint.type == "revolute" and direction == "out":
-        raise f.fail("category.opening_direction", "'out' is for prismatic joints; a revolute one opens left/right/up/down")
+        raise f.fail(
+            "category.opening_direction", "'out' is for prismatic joints; a revolute one opens left/right/up/down"
+        )
 
     handle = f.get(raw, "handle", "handle")
     if not isinstance(handle, Mapping):
@@ -444,7 +446,9 @@ def check_geometry(ann: ObjectAnnotation, f: _Fields | None = None) -> None:
     expect = np.array(ALPHA_DIRECTION[ann.opening_direction])
     if ann.joint.type == "prismatic":
         if np.linalg.norm(alpha - expect) > 1e-3:
-            raise f.fail("alpha_world", f"a prismatic joint's alpha is the downward unit vector [0, 0, -1], got {alpha}")
+            raise f.fail(
+                "alpha_world", f"a prismatic joint's alpha is the downward unit vector [0, 0, -1], got {alpha}"
+            )
         motion = ann.joint.open_sign * ann.joint.axis_world
         if motion @ np.array(OPENING_MOTION_WORLD) < 0.9:
             raise f.fail("joint.axis", "opening the drawer must move it towards −x (out of the object, to the robot)")
@@ -454,7 +458,9 @@ def check_geometry(ann: ObjectAnnotation, f: _Fields | None = None) -> None:
         raise f.fail("alpha_world", f"is {norm * 1e3:.1f} mm long; the handle must be away from the hinge axis")
     axis = ann.joint.axis_world
     if abs(alpha @ axis) / norm > ALPHA_PERP_TOL:
-        raise f.fail("alpha_world", "is not perpendicular to joint.axis (alpha runs from the handle centre to the axis)")
+        raise f.fail(
+            "alpha_world", "is not perpendicular to joint.axis (alpha runs from the handle centre to the axis)"
+        )
     if alpha @ expect / norm < 0.7:
         raise f.fail(
             "alpha_world",

@@ -44,7 +44,7 @@ class Articulated:
         xml_path: MJCF file (a fragment ``<mujoco>`` with a worldbody) to include.
         joint_name: the object's joint in the MJCF.
         joint_type: ``"revolute"`` or ``"prismatic"``.
-        joint_range: (lo, hi) [rad] or [m]; closed at ``lo``.
+        joint_range: (lo, hi) [rad] or [m].
         handle_corners_world: (8, 3) handle cuboid at the closed pose [m].
         panel_corners_world: (8, 3) panel (door / drawer front) cuboid [m].
         alpha_world: (3,) articulation information at the closed pose (world frame):
@@ -66,6 +66,17 @@ class Articulated:
     opening_direction: str
     handle_type: str
     moving_body: str
+    closed: float | None = None
+
+    @property
+    def q_closed(self) -> float:
+        """Joint position of the closed state (``closed``, else the lower limit)."""
+        return self.joint_range[0] if self.closed is None else float(self.closed)
+
+    @property
+    def open_sign(self) -> float:
+        """+1 when opening increases the joint position, -1 otherwise."""
+        return 1.0 if abs(self.q_closed - self.joint_range[0]) < 1e-9 else -1.0
 
     @property
     def handle_center_world(self) -> np.ndarray:
@@ -96,7 +107,7 @@ class JointIndex:
 def xi_norm(obj: Articulated, q_joint: float) -> float:
     """Opening normalised by the joint range (0 closed, 1 fully open), clipped to [0, 1]."""
     lo, hi = obj.joint_range
-    return float(np.clip((q_joint - lo) / (hi - lo), 0.0, 1.0))
+    return float(np.clip(obj.open_sign * (q_joint - obj.q_closed) / (hi - lo), 0.0, 1.0))
 
 
 def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
@@ -107,7 +118,7 @@ def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
 
 def motion_of(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> tuple[np.ndarray, np.ndarray]:
     """(R (3, 3), t (3,)): the rigid motion of the moving body since the closed pose (world frame)."""
-    q = float(data.qpos[idx.qpos]) - obj.joint_range[0]
+    q = float(data.qpos[idx.qpos]) - obj.q_closed
     axis = np.array(data.xaxis[idx.joint])
     if obj.joint_type == REVOLUTE:
         rot = _axis_angle(axis, q)
@@ -145,7 +156,7 @@ def cuboid_axes(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray
     center = corners.mean(axis=0)
     d = corners - center
     # Principal axes of the corner cloud are the cuboid's edge directions.
-    _, s, vt = np.linalg.svd(d, full_matrices=False)
+    _, _, vt = np.linalg.svd(d, full_matrices=False)
     axes = vt.T
     half = np.abs(d @ axes).max(axis=0)
     order = np.argsort(-half)
@@ -177,7 +188,8 @@ def from_catalogue(obj: object) -> Articulated:
     joint = _get(ann, "joint", "joint_info")
     jtype = str(_get(joint, "type", "joint_type", "kind")).lower()
     jtype = REVOLUTE if jtype in ("revolute", "hinge") else PRISMATIC
-    lo, hi = (float(x) for x in _get(joint, "range", "limits", "joint_range"))  # type: ignore[attr-defined]
+    lo, hi = (float(x) for x in _get(joint, "limits", "range", "joint_range"))  # type: ignore[attr-defined]
+    closed = float(_get(joint, "closed")) if hasattr(joint, "closed") else lo
     return Articulated(
         name=str(_get(obj, "name")),
         xml_path=Path(str(_get(obj, "xml_path"))),
@@ -190,6 +202,7 @@ def from_catalogue(obj: object) -> Articulated:
         opening_direction=str(_get(ann, "opening_direction")),
         handle_type=str(_get(ann, "handle_type")),
         moving_body=str(_get(joint, "body", "child_body", "moving_body")),
+        closed=closed,
     )
 
 
@@ -200,7 +213,8 @@ def list_objects(split: str) -> list[Articulated]:
     except ImportError:
         return procedural_objects(split)
     try:
-        return [from_catalogue(catalogue.load_object(n)) for n in catalogue.list_objects(split)]
+        infos = catalogue.list_objects(split)
+        return [from_catalogue(catalogue.load_object(getattr(i, "name", i))) for i in infos]
     except (ObjectFileError, AttributeError, TypeError, KeyError):
         return procedural_objects(split)
 
@@ -227,7 +241,9 @@ class CabinetSpec:
     joint_hi: float
 
 
-def _geom(pos: np.ndarray, size: tuple[float, ...], kind: str = "box", rgba: str = "0.6 0.5 0.4 1", extra: str = "") -> str:
+def _geom(
+    pos: np.ndarray, size: tuple[float, ...], kind: str = "box", rgba: str = "0.6 0.5 0.4 1", extra: str = ""
+) -> str:
     p = " ".join(f"{v:.5f}" for v in pos)
     s = " ".join(f"{v:.5f}" for v in size)
     return f'<geom type="{kind}" pos="{p}" size="{s}" rgba="{rgba}" contype="2" conaffinity="3" {extra}/>'

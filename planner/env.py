@@ -13,17 +13,10 @@ from dataclasses import dataclass, field
 
 import mujoco
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from controllers.ideal import ArmIK, IdealConfig, IdealTracker
-from planner.articulated import (
-    Articulated,
-    JointIndex,
-    alpha_now,
-    handle_center_now,
-    handle_long_axis_now,
-    xi_norm,
-)
+from openheart.contracts import RobotState
+from planner.articulated import REVOLUTE, Articulated, JointIndex, cuboid_axes, motion_of, xi_norm
 from planner.features import FeatureBuilder
 from planner.observations import action_to_command, command_vector
 from planner.rewards import RewardInputs, compute_rewards, reward_table
@@ -85,12 +78,15 @@ class ObjectSim:
         gripper = np.isin(m.geom_bodyid, grip_ids)
         self.robot_geom = robot
         self.nongripper_geom = robot & ~gripper
-        self.moving_geom = np.array([_descends(m, int(m.geom_bodyid[g]), self.joint.moving_body) for g in range(m.ngeom)])
+        self.moving_geom = np.array(
+            [_descends(m, int(m.geom_bodyid[g]), self.joint.moving_body) for g in range(m.ngeom)]
+        )
         lf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "left_finger_link")
         rf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "right_finger_link")
         self.left_geom = m.geom_bodyid == lf
         self.right_geom = m.geom_bodyid == rf
         self.gripper_geom = gripper
+        self.handle_long_axis0 = cuboid_axes(obj.handle_corners_world)[0][:, 0]
 
     def contacts(self) -> tuple[bool, bool, bool, bool]:
         """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision)."""
@@ -141,6 +137,7 @@ class OpeningEnv:
         self.step_count = 0
         self.stats = EpisodeStats()
         self._cmds = [np.zeros(10), np.zeros(10)]
+        self._state: RobotState
 
     def _sim_for(self, obj: Articulated) -> ObjectSim:
         if obj.name not in self._sims:
@@ -158,50 +155,53 @@ class OpeningEnv:
         self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
         c0 = command_vector(np.zeros(10))
         self._cmds = [c0, c0]
-        return self._observe(state)[0]
+        return self._observe_now(self.sim.contacts())
 
-    def _privileged(self, state_base_pos: np.ndarray, yaw: float) -> dict[str, np.ndarray]:
-        s, obj = self.sim, self.sim.obj
-        d = s.tracker.data
-        rot = Rotation.from_euler("z", yaw).as_matrix()
+    def _observe_now(self, contacts: tuple[bool, bool, bool, bool]) -> np.ndarray:
+        """Observation of the current state (with the privileged groups)."""
+        s, obj, tr = self.sim, self.sim.obj, self.sim.tracker
+        d = tr.data
+        state = tr.robot_state()
+        self._state = state
+        pos, yaw = tr.base_pose()
+        rot_m, t_m = motion_of(obj, d, s.joint)
+        c, sn = np.cos(yaw), np.sin(yaw)
+        rot = np.array([[c, -sn, 0.0], [sn, c, 0.0], [0.0, 0.0, 1.0]])
         xi = xi_norm(obj, float(d.qpos[s.joint.qpos]))
-        alpha_b = rot.T @ alpha_now(obj, d, s.joint)
-        handle_b = rot.T @ (handle_center_now(obj, d, s.joint) - state_base_pos)
-        left, right, grip, _ = s.contacts()
-        ee_b = rot.T @ (d.site_xpos[s.tracker.ee_site] - state_base_pos)
-        return {
+        alpha_w = rot_m @ obj.alpha_world if obj.joint_type == REVOLUTE else obj.alpha_world
+        alpha_b = rot.T @ alpha_w
+        handle_b = rot.T @ (rot_m @ obj.handle_center_world + t_m - pos)
+        ee_b = rot.T @ (d.site_xpos[tr.ee_site] - pos)
+        left, right, grip, _ = contacts
+        priv = {
             "alpha_gt": alpha_b,
             "opening_mask": np.array([1.0 if xi > OPENING_MASK_XI else 0.0]),
             "contact": np.array([1.0 if grip else 0.0]),
             "privileged": np.concatenate([alpha_b, handle_b - ee_b, [xi], [float(left and right)], [float(grip)]]),
         }
-
-    def _observe(self, state: object) -> tuple[np.ndarray, dict[str, np.ndarray]]:
-        from openheart.contracts import RobotState
-
-        assert isinstance(state, RobotState)
-        pos, yaw = self.sim.tracker.base_pose()
-        return self.features.observe(state, pos, state.base_quat_xyzw, self._privileged(pos, yaw))
+        return self.features.observe(state, pos, state.base_quat_xyzw, priv)[0]
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, object]]:
         """(obs, reward, done, time_out, info); ``info['episode']`` is set when an episode ends."""
         s, obj = self.sim, self.sim.obj
         tr = s.tracker
-        state0 = tr.robot_state()
+        state0 = self._state
         cmd = action_to_command(action, seq=self.step_count, stamp_s=float(tr.data.time))
         tr.step(cmd)
         self.features.record_action(action, state0)
         self.step_count += 1
         d = tr.data
         xi = xi_norm(obj, float(d.qpos[s.joint.qpos]))
-        left, right, _, coll = s.contacts()
+        contacts = s.contacts()
+        left, right, _, coll = contacts
+        rot_m, t_m = motion_of(obj, d, s.joint)
         c_now = command_vector(action)
         inputs = RewardInputs(
             xi_norm=xi,
             p_ee=d.site_xpos[tr.ee_site].copy(),
-            p_handle=handle_center_now(obj, d, s.joint),
+            p_handle=rot_m @ obj.handle_center_world + t_m,
             ee_dorsal_axis=d.site_xmat[tr.ee_site].reshape(3, 3)[:, 2].copy(),
-            handle_long_axis=handle_long_axis_now(obj, d, s.joint),
+            handle_long_axis=rot_m @ s.handle_long_axis0,
             grasp=bool(left and right and cmd.gripper_close),
             command=c_now,
             prev_command=self._cmds[0],
@@ -229,7 +229,7 @@ class OpeningEnv:
             }
             obs = self.reset()
         else:
-            obs = self._observe(tr.robot_state())[0]
+            obs = self._observe_now(contacts)
         return obs, reward, time_out, time_out, info
 
 

@@ -8,7 +8,6 @@ leaves them zero.
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from openheart.contracts import RobotState
 from planner.kinematics import arm_kinematics
@@ -22,6 +21,7 @@ from planner.observations import (
     heading_rotation,
     proprioception,
 )
+from planner.rotations import quat_to_matrix, yaw_of_quat
 from planner.safe import SafeConfig, SafeFeatures
 
 
@@ -36,8 +36,11 @@ class FeatureBuilder:
         self.prev_action = np.zeros(ACTION_DIM)
         self.arm_targets = np.zeros(6)
         self._fresh = True
+        self._p_ee_base = np.zeros(3)
 
-    def reset(self, state: RobotState, handle_corners: np.ndarray, panel_corners: np.ndarray, rng: np.random.Generator) -> None:
+    def reset(
+        self, state: RobotState, handle_corners: np.ndarray, panel_corners: np.ndarray, rng: np.random.Generator
+    ) -> None:
         self.safe.reset(handle_corners, panel_corners, rng)
         self.prev_action = np.zeros(ACTION_DIM)
         self.arm_targets = state.joint_pos[ARM_Q_IN_JOINTS[:6]].copy()
@@ -46,19 +49,20 @@ class FeatureBuilder:
     def ee_pose_heading(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
         """EE (p (3,), R (3, 3)) in the heading frame, from the arm angles and the base attitude."""
         p_b, r_b = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
-        r_wb = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
-        r_hw = heading_rotation(state.yaw_rad()).T
+        r_wb = quat_to_matrix(state.base_quat_xyzw)
+        r_hw = heading_rotation(yaw_of_quat(state.base_quat_xyzw)).T
         r = r_hw @ r_wb
+        self._p_ee_base = p_b
         return r @ p_b, r @ r_b
 
     def record_action(self, action: np.ndarray, state: RobotState) -> None:
         """Remember the action sent and the arm angles its EE command implies."""
         self.prev_action = np.clip(np.asarray(action, dtype=float), -1.0, 1.0)
         cmd = action_to_command(self.prev_action)
-        r = Rotation.from_quat(cmd.ee_quat_xyzw).as_matrix()
+        r = quat_to_matrix(cmd.ee_quat_xyzw)
         # Heading-frame command -> base frame (differs only by the trunk's roll/pitch).
-        r_wb = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
-        r_bh = r_wb.T @ heading_rotation(state.yaw_rad())
+        r_wb = quat_to_matrix(state.base_quat_xyzw)
+        r_bh = r_wb.T @ heading_rotation(yaw_of_quat(state.base_quat_xyzw))
         self.arm_targets = self.kin.targets(state.joint_pos[ARM_Q_IN_JOINTS[:6]], r_bh @ cmd.ee_pos_m, r_bh @ r)
 
     def observe(
@@ -77,11 +81,10 @@ class FeatureBuilder:
             self._fresh = False
         else:
             self.history.push(pro)
-        rot = Rotation.from_quat(state.base_quat_xyzw)
-        grav = rot.inv().apply([0.0, 0.0, -1.0])
-        yaw = state.yaw_rad()
+        grav = -quat_to_matrix(state.base_quat_xyzw)[2, :]
+        yaw = yaw_of_quat(state.base_quat_xyzw)
         heading = np.array([np.sin(yaw), np.cos(yaw)])
-        p_ee_base, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        p_ee_base = self._p_ee_base
         parts = {
             "proprio": pro,
             "history": self.history.read(),

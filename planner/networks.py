@@ -65,7 +65,7 @@ class EmpiricalNormalizer(nn.Module):
         self.eps = eps
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
-        return (x - self.mean) / torch.sqrt(self.var + self.eps)
+        return ((x - self.mean) / torch.sqrt(self.var + self.eps)).clamp(-5.0, 5.0)
 
     @torch.no_grad()
     def update(self, x: torch.Tensor) -> None:
@@ -138,7 +138,9 @@ class ArtIEst(nn.Module):
         return ArtiestOut(a_ext, a_prop, gamma, (1 - gamma) * a_ext + gamma * a_prop)
 
 
-def artiest_loss(out: ArtiestOut, alpha_gt: torch.Tensor, opening_mask: torch.Tensor, mode: str) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+def artiest_loss(
+    out: ArtiestOut, alpha_gt: torch.Tensor, opening_mask: torch.Tensor, mode: str
+) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
     """MSE of every estimate to the GT alpha; the proprioceptive head only where ``opening_mask`` is 1.
 
     Args:
@@ -174,9 +176,10 @@ class PlannerModel(nn.Module):
         self.normalizer = EmpiricalNormalizer(layout.dim)
         self.vae = HistoryVAE(cfg)
         self.artiest = ArtIEst(cfg, layout.safe_dim)
-        actor_in = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
-        self.actor = mlp(actor_in, cfg.actor_hidden, ACTION_DIM)
-        self.critic = mlp(actor_in + PRIVILEGED_DIM + 1, cfg.critic_hidden, 1)
+        self.actor_dim = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
+        self.critic_dim = self.actor_dim + PRIVILEGED_DIM + 1
+        self.actor = mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM)
+        self.critic = mlp(self.critic_dim, cfg.critic_hidden, 1)
         self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(torch.log(torch.tensor(cfg.init_std)))))
 
     def groups(self, obs: torch.Tensor) -> dict[str, torch.Tensor]:
@@ -191,9 +194,9 @@ class PlannerModel(nn.Module):
         ee_pose = g["proprio"][..., EE_POSE_IN_PROPRIO]
         art = self.artiest(g["proprio"], mu.detach(), safe, g["orientation"], ee_pose)
         actor_in = torch.cat(
-            [g["proprio"], mu, g["safe_handle"], art.alpha_mix.detach(), g["ee_to_handle"], g["heading"]], -1
+            [g["proprio"], mu.detach(), g["safe_handle"], art.alpha_mix.detach(), g["ee_to_handle"], g["heading"]], -1
         )
-        critic_in = torch.cat([actor_in.detach(), g["privileged"], g["contact"]], -1)
+        critic_in = torch.cat([actor_in, g["privileged"], g["contact"]], -1)
         return actor_in, critic_in, art, g
 
     def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:

@@ -22,9 +22,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, RobotState
+from planner.rotations import quat_to_matrix, rotvec_to_quat
 from robots import spec
 
 ACTION_DIM = 10
@@ -42,10 +42,9 @@ BASE_VEL_SCALE = np.array([0.8, 0.5, 1.0])
 def action_to_command(action: np.ndarray, seq: int = 0, stamp_s: float = 0.0) -> Command:
     """Map a policy action (10,) (clipped to [-1, 1]) to a :class:`Command` in the heading frame."""
     a = np.clip(action, -1.0, 1.0)
-    rot = Rotation.from_rotvec(a[3:6] * EE_ROT_SCALE_RAD)
     return Command(
         ee_pos_m=np.asarray(DEFAULT_EE_POS_M) + a[0:3] * EE_POS_SCALE_M,
-        ee_quat_xyzw=rot.as_quat(),
+        ee_quat_xyzw=rotvec_to_quat(a[3:6] * EE_ROT_SCALE_RAD),
         base_vel=a[6:9] * BASE_VEL_SCALE,
         gripper_close=bool(a[9] > 0.0),
         seq=seq,
@@ -79,8 +78,7 @@ def proprioception(
     ee_rot_heading: np.ndarray,
 ) -> np.ndarray:
     """(PROPRIO_DIM,) one step of proprioception (see the module doc)."""
-    rot = Rotation.from_quat(state.base_quat_xyzw)
-    gravity_base = rot.inv().apply([0.0, 0.0, -1.0])
+    gravity_base = -quat_to_matrix(state.base_quat_xyzw)[2, :]
     q_left = state.joint_pos[spec.JOINT_NAMES.index("left_finger")]
     return np.concatenate(
         [

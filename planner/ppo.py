@@ -42,6 +42,8 @@ class Transition:
     """One step of every env (tensors with leading dim = number of envs)."""
 
     obs: torch.Tensor
+    actor_in: torch.Tensor
+    critic_in: torch.Tensor
     actions: torch.Tensor
     log_prob: torch.Tensor
     values: torch.Tensor
@@ -54,6 +56,8 @@ class Transition:
 @dataclass
 class Batch:
     obs: torch.Tensor
+    actor_in: torch.Tensor
+    critic_in: torch.Tensor
     actions: torch.Tensor
     old_log_prob: torch.Tensor
     old_mean: torch.Tensor
@@ -66,9 +70,13 @@ class Batch:
 class RolloutStorage:
     """Fixed-size on-policy buffer of ``num_steps`` x ``num_envs`` transitions."""
 
-    def __init__(self, num_steps: int, num_envs: int, obs_dim: int, action_dim: int) -> None:
+    def __init__(
+        self, num_steps: int, num_envs: int, obs_dim: int, action_dim: int, actor_dim: int, critic_dim: int
+    ) -> None:
         t, e = num_steps, num_envs
         self.obs = torch.zeros(t, e, obs_dim)
+        self.actor_in = torch.zeros(t, e, actor_dim)
+        self.critic_in = torch.zeros(t, e, critic_dim)
         self.actions = torch.zeros(t, e, action_dim)
         self.log_prob = torch.zeros(t, e)
         self.values = torch.zeros(t, e)
@@ -86,6 +94,7 @@ class RolloutStorage:
             raise RuntimeError("rollout storage is full; call clear() after the update")
         i = self.step
         self.obs[i], self.actions[i], self.log_prob[i] = tr.obs, tr.actions, tr.log_prob
+        self.actor_in[i], self.critic_in[i] = tr.actor_in, tr.critic_in
         self.values[i], self.mean[i], self.std[i] = tr.values, tr.mean, tr.std
         self.rewards[i], self.dones[i] = tr.rewards, tr.dones
         self.step += 1
@@ -111,6 +120,8 @@ class RolloutStorage:
         adv = (adv - adv.mean()) / (adv.std() + 1e-8)
         flat = {
             "obs": self.obs.flatten(0, 1),
+            "actor_in": self.actor_in.flatten(0, 1),
+            "critic_in": self.critic_in.flatten(0, 1),
             "actions": self.actions.flatten(0, 1),
             "old_log_prob": self.log_prob.flatten(),
             "old_mean": self.mean.flatten(0, 1),
@@ -135,18 +146,33 @@ class PPO:
         self.optimizer = torch.optim.Adam(main, lr=cfg.learning_rate)
         self.artiest_optimizer = torch.optim.Adam(model.artiest.parameters(), lr=cfg.artiest_learning_rate)
         self.learning_rate = cfg.learning_rate
-        self.storage = RolloutStorage(num_steps, num_envs, model.layout.dim, model.log_std.numel())
+        self.storage = RolloutStorage(
+            num_steps, num_envs, model.layout.dim, model.log_std.numel(), model.actor_dim, model.critic_dim
+        )
 
     @torch.no_grad()
     def act(self, obs: torch.Tensor) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        # As rsl_rl: the observation statistics follow the rollouts.
+        self.model.normalizer.update(obs)
         actor_in, critic_in, art, _ = self.model.features(obs)
         dist = self.model.distribution(actor_in)
         a = dist.sample()
         self._pending = dict(
-            obs=obs, actions=a, log_prob=dist.log_prob(a).sum(-1), values=self.model.critic(critic_in).squeeze(-1),
-            mean=dist.mean, std=dist.stddev,
+            obs=obs,
+            actor_in=actor_in,
+            critic_in=critic_in,
+            actions=a,
+            log_prob=dist.log_prob(a).sum(-1),
+            values=self.model.critic(critic_in).squeeze(-1),
+            mean=dist.mean,
+            std=dist.stddev,
         )
-        return a, {"alpha_mix": art.alpha_mix, "alpha_ext": art.alpha_ext, "alpha_prop": art.alpha_prop, "gamma": art.gamma}
+        return a, {
+            "alpha_mix": art.alpha_mix,
+            "alpha_ext": art.alpha_ext,
+            "alpha_prop": art.alpha_prop,
+            "gamma": art.gamma,
+        }
 
     def process_env_step(self, rewards: torch.Tensor, dones: torch.Tensor, time_outs: torch.Tensor) -> None:
         p = self._pending
@@ -164,16 +190,22 @@ class PPO:
         sums: dict[str, float] = {}
         n = 0
         for b in self.storage.mini_batches(c.num_mini_batches, c.num_learning_epochs):
-            actor_in, critic_in, art, g = m.features(b.obs)
-            dist = m.distribution(actor_in)
+            # The actor and critic see the encoded history and alpha_mix as they were at rollout
+            # time (stored inputs), so the KL below measures the policy change only.
+            _, _, art, g = m.features(b.obs)
+            dist = m.distribution(b.actor_in)
             log_prob = dist.log_prob(b.actions).sum(-1)
             entropy = dist.entropy().sum(-1).mean()
             with torch.no_grad():
                 kl = (
-                    torch.log(dist.stddev / b.old_std)
-                    + (b.old_std**2 + (b.old_mean - dist.mean) ** 2) / (2.0 * dist.stddev**2)
-                    - 0.5
-                ).sum(-1).mean()
+                    (
+                        torch.log(dist.stddev / b.old_std)
+                        + (b.old_std**2 + (b.old_mean - dist.mean) ** 2) / (2.0 * dist.stddev**2)
+                        - 0.5
+                    )
+                    .sum(-1)
+                    .mean()
+                )
                 if kl > c.desired_kl * 2.0:
                     self.learning_rate = max(1e-5, self.learning_rate / 1.5)
                 elif 0.0 < kl < c.desired_kl / 2.0:
@@ -181,8 +213,10 @@ class PPO:
                 for pg in self.optimizer.param_groups:
                     pg["lr"] = self.learning_rate
             ratio = torch.exp(log_prob - b.old_log_prob)
-            surrogate = torch.max(-b.advantages * ratio, -b.advantages * ratio.clamp(1 - c.clip_param, 1 + c.clip_param)).mean()
-            values = m.critic(critic_in).squeeze(-1)
+            surrogate = torch.max(
+                -b.advantages * ratio, -b.advantages * ratio.clamp(1 - c.clip_param, 1 + c.clip_param)
+            ).mean()
+            values = m.critic(b.critic_in).squeeze(-1)
             v_clipped = b.values + (values - b.values).clamp(-c.clip_param, c.clip_param)
             value_loss = torch.max((values - b.returns) ** 2, (v_clipped - b.returns) ** 2).mean()
             hist = g["history"]
@@ -197,13 +231,18 @@ class PPO:
             self.optimizer.step()
             self.artiest_optimizer.step()
             logs = {
-                "surrogate": surrogate.detach(), "value": value_loss.detach(), "entropy": entropy.detach(),
-                "vae": vae_loss.detach(), "artiest": a_loss.detach(), "kl": kl, **vae_logs, **a_logs,
+                "surrogate": surrogate.detach(),
+                "value": value_loss.detach(),
+                "entropy": entropy.detach(),
+                "vae": vae_loss.detach(),
+                "artiest": a_loss.detach(),
+                "kl": kl,
+                **vae_logs,
+                **a_logs,
             }
             for k, v in logs.items():
                 sums[k] = sums.get(k, 0.0) + float(v)
             n += 1
-        m.normalizer.update(self.storage.obs.flatten(0, 1))
         self.storage.clear()
         out = {k: v / max(n, 1) for k, v in sums.items()}
         out["learning_rate"] = self.learning_rate

@@ -13,9 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from planner.articulated import cuboid_axes
+from planner.rotations import quat_to_matrix
 
 #: Odometry refresh period of the cuboid features [s] (10 Hz).
 REFRESH_PERIOD_S = 0.1
@@ -75,7 +75,7 @@ def cuboid_points_world(corners: np.ndarray, config: SafeConfig, rng: np.random.
 
 def world_to_base(points_world: np.ndarray, base_pos: np.ndarray, base_quat_xyzw: np.ndarray) -> np.ndarray:
     """Express world points (n, 3) in the base frame: ``R^T (p - t)``."""
-    rot = Rotation.from_quat(base_quat_xyzw).as_matrix()
+    rot = quat_to_matrix(base_quat_xyzw)
     return (points_world - base_pos) @ rot
 
 

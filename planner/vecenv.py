@@ -44,7 +44,9 @@ def _worker(conn: Connection, objects: list[Articulated], cfg: EnvConfig, num_en
 class VecEnv:
     """``num_workers`` x ``envs_per_worker`` environments stepped in parallel."""
 
-    def __init__(self, objects: list[Articulated], cfg: EnvConfig, envs_per_worker: int, num_workers: int, seed: int) -> None:
+    def __init__(
+        self, objects: list[Articulated], cfg: EnvConfig, envs_per_worker: int, num_workers: int, seed: int
+    ) -> None:
         self.num_workers = num_workers
         self.envs_per_worker = envs_per_worker
         self.num_envs = envs_per_worker * max(num_workers, 1)

@@ -1,0 +1,39 @@
+"""``openheart eval``: success rate and ArtIEst errors of the planner (full stack by default)."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("eval", help="evaluate the planner: success rate, open fraction, ArtIEst errors")
+    p.add_argument("--split", choices=("train", "test"), default="test")
+    p.add_argument("--episodes", type=int, default=10, help="episodes per object")
+    p.add_argument("--objects", type=int, default=None, help="evaluate a random subset of N objects")
+    p.add_argument("--low-level", choices=("qp", "ideal"), default="qp", help="qp: full legged stack")
+    p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true", help="print one JSON object only")
+    p.add_argument("--out", type=Path, default=None, help="also write the JSON here")
+    p.set_defaults(handler=_eval)
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from openheart.evaluation import EvalConfig, evaluate
+    from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+
+    ckpt = args.checkpoint or DEFAULT_CHECKPOINT
+    LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
+    cfg = EvalConfig(
+        split=args.split, episodes=args.episodes, objects=args.objects, low_level=args.low_level, seed=args.seed
+    )
+    out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt), progress=not args.json)
+    out["checkpoint"] = str(ckpt)
+    text = json.dumps(out, indent=None if args.json else 2)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(out, indent=2))
+    print(text)
+    return 0

@@ -1,0 +1,54 @@
+"""``openheart train``: train the PPO planner (SAFE + ArtIEst + beta-VAE) on the idealised tracker."""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+from pathlib import Path
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("train", help="train the high-level planner (PPO, idealised low level)")
+    p.add_argument("--run-dir", type=Path, default=Path("runs/planner"), help="logs + checkpoints folder")
+    p.add_argument("--iterations", type=int, default=None, help="PPO iterations (default: the config's)")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=2, help="env worker processes (0: in-process)")
+    p.add_argument("--envs-per-worker", type=int, default=24)
+    p.add_argument("--steps-per-env", type=int, default=24, help="rollout length per iteration")
+    p.add_argument("--save-interval", type=int, default=25, help="iterations between checkpoints")
+    p.add_argument("--max-wall-h", type=float, default=3.0, help="stop after this many hours")
+    p.add_argument("--resume", type=Path, default=None, help="checkpoint to resume (its config is used)")
+    p.add_argument("--no-sampling", action="store_true", help='ablation "w/o sampling" (8 cuboid corners)')
+    p.add_argument("--artiest", choices=("gated", "mono", "ext_only"), default="gated", help="ArtIEst variant")
+    p.add_argument("--no-progress", action="store_true")
+    p.set_defaults(handler=_train)
+
+
+def _train(args: argparse.Namespace) -> int:
+    from planner.config import TrainConfig, load_config
+    from planner.runner import Runner
+
+    if args.resume is not None:
+        cfg = load_config(args.resume.parent / "config.json")
+    else:
+        base = TrainConfig()
+        env = dataclasses.replace(base.env, safe=dataclasses.replace(base.env.safe, sampling=not args.no_sampling))
+        cfg = dataclasses.replace(
+            base,
+            seed=args.seed,
+            num_workers=args.workers,
+            envs_per_worker=args.envs_per_worker,
+            num_steps_per_env=args.steps_per_env,
+            save_interval=args.save_interval,
+            max_wall_s=args.max_wall_h * 3600.0,
+            model=dataclasses.replace(base.model, artiest_mode=args.artiest),
+            env=env,
+            max_iterations=args.iterations or base.max_iterations,
+        )
+    runner = Runner(cfg, args.run_dir, resume=args.resume)
+    todo = (args.iterations or cfg.max_iterations) - (runner.iteration if args.resume is None else 0)
+    last = runner.learn(max(todo, 0), progress=not args.no_progress)
+    print(
+        f"done: iteration {runner.iteration}, wall {runner.wall_s:.0f} s, success {last.get('train/success_rate', 0):.3f}"
+    )
+    return 0

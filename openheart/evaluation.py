@@ -1,0 +1,210 @@
+"""Episode evaluation of a planner on the full stack or on the idealised tracker.
+
+Full stack (``low_level="qp"``): the legged robot in MuJoCo (:class:`openheart.world.World`
+with the object), the low level from :func:`openheart.lowlevel.make_low_level` at its own
+rate, the planner at 50 Hz through :class:`openheart.contracts.Planner`, perception = the
+annotation's cuboids at episode start plus odometry refreshed at 10 Hz. ``low_level="ideal"``
+swaps the legged robot and QP for ``controllers.ideal.IdealTracker``.
+
+Success: the object opened to at least 33 % of its range within 15 s.
+ArtIEst direction error [rad]: angle between the planner's ``alpha_mix`` and the GT alpha,
+averaged before the gripper first touches the moving part, after, and over the episode.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import mujoco
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from openheart.contracts import ObjectPerception, Planner, RobotState
+from openheart.errors import ConfigError
+
+SUCCESS_FRACTION = 0.33
+EPISODE_S = 15.0
+ODOM_PERIOD_S = 0.1
+FALL_HEIGHT_M = 0.17
+_GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    split: str = "test"
+    episodes: int = 10
+    objects: int | None = None
+    low_level: str = "qp"
+    seed: int = 0
+    episode_s: float = EPISODE_S
+
+
+@dataclass
+class EpisodeResult:
+    object: str
+    success: bool
+    open_fraction: float
+    err_before: list[float] = field(default_factory=list)
+    err_during: list[float] = field(default_factory=list)
+    fell: bool = False
+    wall_s: float = 0.0
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    c = float(a @ b) / max(float(np.linalg.norm(a) * np.linalg.norm(b)), 1e-9)
+    return float(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
+    while body > 0:
+        if body == ancestor:
+            return True
+        body = int(m.body_parentid[body])
+    return False
+
+
+class _Contact:
+    """Whether the gripper touches the object's moving part."""
+
+    def __init__(self, model: mujoco.MjModel, moving_body: int) -> None:
+        grip = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in _GRIPPER_BODIES]
+        self.gripper = np.isin(model.geom_bodyid, grip)
+        self.moving = np.array([_descends(model, int(model.geom_bodyid[g]), moving_body) for g in range(model.ngeom)])
+
+    def __call__(self, data: mujoco.MjData) -> bool:
+        for i in range(data.ncon):
+            c = data.contact[i]
+            g1, g2 = int(c.geom1), int(c.geom2)
+            if (self.gripper[g1] and self.moving[g2]) or (self.gripper[g2] and self.moving[g1]):
+                return True
+        return False
+
+
+def _perception(obj: Any, state: RobotState, stamp_s: float) -> ObjectPerception:
+    return ObjectPerception(
+        handle_corners_world=obj.handle_corners_world,
+        panel_corners_world=obj.panel_corners_world,
+        base_pos_world=state.base_pos_world.copy(),
+        base_quat_xyzw=state.base_quat_xyzw.copy(),
+        stamp_s=stamp_s,
+    )
+
+
+def _estimate(planner: Planner) -> np.ndarray | None:
+    est = getattr(planner, "last_alpha_mix", None)
+    return None if est is None else np.asarray(est)
+
+
+def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s: float = EPISODE_S) -> EpisodeResult:
+    """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`)."""
+    from planner.articulated import JointIndex, alpha_now, xi_norm
+    from planner.env import EnvConfig, sample_start
+
+    rng = np.random.default_rng(seed)
+    xy, yaw = sample_start(EnvConfig(), rng, 1.0)
+    t_wall = time.time()
+    res = EpisodeResult(object=obj.name, success=False, open_fraction=0.0)
+    n_steps = round(episode_s / planner.control_dt_s)
+    if low_level == "ideal":
+        from controllers.ideal import IdealTracker
+
+        tr = IdealTracker(obj.xml_path)
+        tr.reset(xy, yaw, rng)
+        model, data = tr.model, tr.data
+        get_state = tr.robot_state
+    elif low_level in ("qp", "pd", "learned"):
+        from openheart.lowlevel import make_low_level
+        from openheart.world import World
+        from robots.loaders import standing_configuration
+
+        world = World(object_xml=obj.xml_path)
+        q = standing_configuration()
+        q[0:2] = xy
+        q[3:7] = Rotation.from_euler("z", yaw).as_quat()
+        world.set_q_pinocchio(q)
+        ctrl = make_low_level(low_level)
+        ctrl.reset(world.robot_state())
+        model, data = world.model, world.data
+        get_state = world.robot_state
+        decimation = max(1, round(ctrl.control_dt_s / world.dt_s))
+        substeps = round(planner.control_dt_s / world.dt_s)
+    else:
+        raise ConfigError(f"unknown low level {low_level!r}; use qp or ideal")
+    jidx = JointIndex.of(model, obj)
+    contact = _Contact(model, jidx.moving_body)
+    state = get_state()
+    perception = _perception(obj, state, state.stamp_s)
+    planner.reset(state, perception, seed)
+    touched = False
+    last_odom = state.stamp_s
+    for k in range(n_steps):
+        state = get_state(k)
+        if state.stamp_s - last_odom >= ODOM_PERIOD_S - 1e-9:
+            perception = _perception(obj, state, state.stamp_s)
+            last_odom = state.stamp_s
+        cmd = planner.act(state, perception)
+        est = _estimate(planner)
+        if est is not None:
+            rot = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
+            err = _angle(est, rot.T @ alpha_now(obj, data, jidx))
+            (res.err_during if touched else res.err_before).append(err)
+        if low_level == "ideal":
+            tr.step(cmd)
+        else:
+            for s in range(substeps):
+                if s % decimation == 0:
+                    jc = ctrl.step(world.robot_state(k), cmd)
+                world.apply_joint_command(jc)
+                world.step()
+            if world.base_height_m() < FALL_HEIGHT_M:
+                res.fell = True
+                break
+        touched = touched or contact(data)
+        res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
+    res.success = res.open_fraction >= SUCCESS_FRACTION
+    res.wall_s = time.time() - t_wall
+    return res
+
+
+def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
+    before = [e for r in results for e in r.err_before]
+    during = [e for r in results for e in r.err_during]
+    return {
+        "split": split,
+        "low_level": low_level,
+        "episodes": len(results),
+        "objects": len({r.object for r in results}),
+        "success_rate": float(np.mean([r.success for r in results])) if results else 0.0,
+        "mean_open_fraction": float(np.mean([r.open_fraction for r in results])) if results else 0.0,
+        "artiest_err_before_rad": float(np.mean(before)) if before else None,
+        "artiest_err_during_rad": float(np.mean(during)) if during else None,
+        "artiest_err_entire_rad": float(np.mean(before + during)) if before or during else None,
+        "falls": int(sum(r.fell for r in results)),
+        "wall_s": float(sum(r.wall_s for r in results)),
+    }
+
+
+def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False) -> dict[str, Any]:
+    """Run ``cfg.episodes`` episodes per object of ``cfg.split``; returns the summary dict."""
+    from planner.articulated import list_objects
+
+    objs = list_objects(cfg.split)
+    if cfg.objects is not None and cfg.objects < len(objs):
+        idx = np.random.default_rng(cfg.seed).choice(len(objs), cfg.objects, replace=False)
+        objs = [objs[i] for i in sorted(idx)]
+    results = []
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(objs) * cfg.episodes, disable=not progress, desc=f"eval {cfg.split}")
+    planner = make_planner()
+    for i, obj in enumerate(objs):
+        for e in range(cfg.episodes):
+            results.append(run_episode(obj, planner, cfg.low_level, cfg.seed * 100003 + i * 101 + e, cfg.episode_s))
+            bar.update(1)
+    bar.close()
+    out = summarize(results, cfg.low_level, cfg.split)
+    out["config"] = asdict(cfg)
+    out["per_object"] = {o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for o in objs}
+    return out

@@ -1,0 +1,96 @@
+"""The training configuration (frozen dataclasses) and its JSON round trip.
+
+The resolved config is written as ``config.json`` beside every checkpoint;
+:func:`load_config` rebuilds it, so a checkpoint always knows how it was made.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from controllers.ideal import IdealConfig
+from openheart.errors import CheckpointError
+from planner.env import EnvConfig
+from planner.networks import ModelConfig
+from planner.ppo import PPOConfig
+from planner.safe import SafeConfig
+
+
+@dataclass(frozen=True)
+class CurriculumConfig:
+    """Attributes:
+    start_scale_min: start-box scale at the beginning (see :mod:`planner.env`).
+    success_gain: scale added per unit of average success rate.
+    time_gain: scale added over the whole run (linear in iterations).
+    success_window: finished episodes averaged for the success rate (and lambda_t).
+    """
+
+    start_scale_min: float = 0.25
+    success_gain: float = 1.0
+    time_gain: float = 0.9
+    success_window: int = 200
+
+
+@dataclass(frozen=True)
+class TrainConfig:
+    """Everything a training run depends on."""
+
+    seed: int = 0
+    split: str = "train"
+    num_workers: int = 2
+    envs_per_worker: int = 24
+    num_steps_per_env: int = 24
+    max_iterations: int = 3000
+    save_interval: int = 25
+    max_wall_s: float = 3 * 3600.0
+    model: ModelConfig = field(default_factory=ModelConfig)
+    ppo: PPOConfig = field(default_factory=PPOConfig)
+    env: EnvConfig = field(default_factory=EnvConfig)
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)
+
+
+def to_dict(cfg: TrainConfig) -> dict[str, Any]:
+    return dataclasses.asdict(cfg)
+
+
+def _build(cls: type, d: dict[str, Any]) -> Any:
+    kwargs = {}
+    hints = {f.name: f for f in dataclasses.fields(cls)}
+    nested = {
+        "model": ModelConfig,
+        "ppo": PPOConfig,
+        "env": EnvConfig,
+        "curriculum": CurriculumConfig,
+        "safe": SafeConfig,
+        "ideal": IdealConfig,
+    }
+    for k, v in d.items():
+        if k not in hints:
+            raise CheckpointError(f"unknown config key {k!r} for {cls.__name__}")
+        if k in nested and isinstance(v, dict):
+            v = _build(nested[k], v)
+        elif isinstance(v, list):
+            v = tuple(v)
+        kwargs[k] = v
+    return cls(**kwargs)
+
+
+def from_dict(d: dict[str, Any]) -> TrainConfig:
+    return _build(TrainConfig, d)
+
+
+def save_config(cfg: TrainConfig, path: Path) -> None:
+    path.write_text(json.dumps(to_dict(cfg), indent=2, sort_keys=True))
+
+
+def load_config(path: Path) -> TrainConfig:
+    if not path.is_file():
+        raise CheckpointError(f"config not found beside the checkpoint: {path}")
+    try:
+        return from_dict(json.loads(path.read_text()))
+    except (json.JSONDecodeError, TypeError) as e:
+        raise CheckpointError(f"{path}: malformed config: {e}") from e

@@ -1,0 +1,45 @@
+"""Learning-curve figure from a run's ``metrics.csv`` (``python -m planner.plot RUN_DIR OUT.png``)."""
+
+from __future__ import annotations
+
+import csv
+import json
+import sys
+from pathlib import Path
+
+
+def load_metrics(run_dir: Path) -> list[dict[str, float]]:
+    with (run_dir / "metrics.csv").open() as f:
+        rows = list(csv.reader(f))[1:]
+    return [json.loads(r[1]) for r in rows]
+
+
+def plot(run_dir: Path, out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rows = load_metrics(run_dir)
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
+    panels = (
+        ("reward", ("reward/opening", "reward/ee_approach", "reward/ee_alignment", "reward/grasping")),
+        ("success / start scale", ("train/success_rate", "curriculum/start_scale", "train/open_fraction")),
+        ("ArtIEst error [rad]", ("artiest/err_before_rad", "artiest/err_during_rad", "artiest/err_entire_rad")),
+    )
+    for ax, (title, keys) in zip(axes, panels):
+        for k in keys:
+            pts = [(r["iteration"], r[k]) for r in rows if k in r and r[k] == r[k]]
+            if pts:
+                ax.plot(*zip(*pts), label=k.split("/")[1])
+        ax.set_title(title)
+        ax.set_xlabel("PPO iteration")
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+
+
+if __name__ == "__main__":
+    plot(Path(sys.argv[1]), Path(sys.argv[2]))

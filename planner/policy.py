@@ -1,0 +1,75 @@
+"""The trained planner behind :class:`openheart.contracts.Planner`.
+
+``LearnedPlanner.from_checkpoint(path)`` loads a checkpoint and the
+``config.json`` beside it; :data:`DEFAULT_CHECKPOINT` is the committed one.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.errors import CheckpointError
+from planner.config import TrainConfig, load_config
+from planner.features import FeatureBuilder
+from planner.networks import PlannerModel
+from planner.observations import ObsLayout, action_to_command
+
+DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "planner.pt"
+
+
+class LearnedPlanner:
+    """PPO actor + SAFE + ArtIEst + history encoder, one command per 0.02 s.
+
+    Attributes:
+        last_alpha_mix, last_alpha_ext, last_alpha_prop: (3,) latest ArtIEst estimates (base frame).
+        last_gamma: latest belief-gate output.
+    """
+
+    control_dt_s = 0.02
+
+    def __init__(self, model: PlannerModel, cfg: TrainConfig, deterministic: bool = True) -> None:
+        self.model = model.eval()
+        self.cfg = cfg
+        self.deterministic = deterministic
+        self.features = FeatureBuilder(cfg.env.safe)
+        self._seq = 0
+        self.last_alpha_mix = np.zeros(3)
+        self.last_alpha_ext = np.zeros(3)
+        self.last_alpha_prop = np.zeros(3)
+        self.last_gamma = 0.0
+
+    @classmethod
+    def from_checkpoint(cls, path: Path | str = DEFAULT_CHECKPOINT, deterministic: bool = True) -> LearnedPlanner:
+        path = Path(path)
+        if not path.is_file():
+            raise CheckpointError(f"planner checkpoint not found: {path}; train one with `openheart train`")
+        cfg = load_config(path.parent / "config.json")
+        model = PlannerModel(cfg.model, ObsLayout(cfg.env.safe.dim))
+        try:
+            d = torch.load(path, map_location="cpu", weights_only=False)
+            model.load_state_dict(d["ppo"]["model"] if "ppo" in d else d["model"])
+        except (KeyError, RuntimeError) as e:
+            raise CheckpointError(f"{path}: does not match its config.json ({e})") from e
+        return cls(model, cfg, deterministic)
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        rng = np.random.default_rng(seed)
+        self.features.reset(state, perception.handle_corners_world, perception.panel_corners_world, rng)
+        self._seq = 0
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
+        with torch.no_grad():
+            action, art = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
+        a = action[0].numpy().astype(float)
+        self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
+        self.last_alpha_ext = art.alpha_ext[0].numpy().astype(float)
+        self.last_alpha_prop = art.alpha_prop[0].numpy().astype(float)
+        self.last_gamma = float(art.gamma[0, 0])
+        self.features.record_action(a, state)
+        self._seq += 1
+        return action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)

@@ -1,0 +1,173 @@
+"""The training loop: rollouts, updates, logging, checkpoints, resume (owns all I/O).
+
+Checkpoints: ``<log_dir>/model_<iter>.pt`` and ``model_latest.pt``, each with
+``config.json`` beside it. TensorBoard scalars go to ``<log_dir>``; the same
+scalars are appended to ``<log_dir>/metrics.csv`` (for plots without TensorBoard).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import time
+from collections import deque
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from openheart.errors import CheckpointError
+from planner.articulated import list_objects
+from planner.config import TrainConfig, save_config
+from planner.networks import PlannerModel, direction_error_rad
+from planner.observations import ObsLayout
+from planner.ppo import PPO
+from planner.vecenv import VecEnv
+
+
+def build_model(cfg: TrainConfig) -> PlannerModel:
+    return PlannerModel(cfg.model, ObsLayout(cfg.env.safe.dim))
+
+
+def save_checkpoint(path: Path, alg: PPO, cfg: TrainConfig, iteration: int, extra: dict) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_suffix(".tmp")
+    torch.save({"iteration": iteration, "ppo": alg.state_dict(), "extra": extra}, tmp)
+    tmp.replace(path)
+    save_config(cfg, path.parent / "config.json")
+
+
+class Runner:
+    """Trains a :class:`PlannerModel` with :class:`PPO` on :class:`VecEnv`."""
+
+    def __init__(self, cfg: TrainConfig, log_dir: Path, resume: Path | None = None) -> None:
+        torch.manual_seed(cfg.seed)
+        torch.set_num_threads(1)
+        self.cfg, self.log_dir = cfg, log_dir
+        log_dir.mkdir(parents=True, exist_ok=True)
+        self.objects = list_objects(cfg.split)
+        self.model = build_model(cfg)
+        self.env = VecEnv(self.objects, cfg.env, cfg.envs_per_worker, cfg.num_workers, cfg.seed)
+        self.alg = PPO(self.model, cfg.ppo, cfg.num_steps_per_env, self.env.num_envs)
+        self.iteration = 0
+        self.wall_s = 0.0
+        self.success: deque[float] = deque(maxlen=cfg.curriculum.success_window)
+        if resume is not None:
+            self.load(resume)
+        save_config(cfg, log_dir / "config.json")
+
+    def load(self, path: Path) -> None:
+        if not path.is_file():
+            raise CheckpointError(f"checkpoint not found: {path}")
+        d = torch.load(path, map_location="cpu", weights_only=False)
+        self.alg.load_state_dict(d["ppo"])
+        self.iteration = int(d["iteration"])
+        self.wall_s = float(d["extra"].get("wall_s", 0.0))
+        self.success.extend(d["extra"].get("success_history", []))
+
+    def curriculum(self) -> tuple[float, float]:
+        c = self.cfg.curriculum
+        sr = float(np.mean(self.success)) if self.success else 0.0
+        progress = self.iteration / max(self.cfg.max_iterations, 1)
+        scale = float(np.clip(c.start_scale_min + c.success_gain * sr + c.time_gain * progress, c.start_scale_min, 1.0))
+        return sr, scale
+
+    def learn(self, iterations: int, progress: bool = True) -> dict[str, float]:
+        from torch.utils.tensorboard import SummaryWriter
+        from tqdm import tqdm
+
+        cfg = self.cfg
+        writer = SummaryWriter(str(self.log_dir))
+        csv_path = self.log_dir / "metrics.csv"
+        sl = self.model.layout.slices()
+        obs = torch.from_numpy(self.env.reset())
+        if self.iteration == 0:
+            self.model.normalizer.update(obs)
+            self.env.desync()
+        start_iter = self.iteration
+        t_start = time.time()
+        wall0 = self.wall_s
+        bar = tqdm(total=iterations, disable=not progress, desc="train", unit="it")
+        last: dict[str, float] = {}
+        try:
+            while self.iteration < start_iter + iterations:
+                if self.wall_s >= cfg.max_wall_s:
+                    break
+                t0 = time.time()
+                sr, scale = self.curriculum()
+                self.env.set_curriculum(sr, scale)
+                episodes: list[dict] = []
+                err_before, err_during = [], []
+                for _ in range(cfg.num_steps_per_env):
+                    actions, est = self.alg.act(obs)
+                    nobs, rew, done, tout, eps = self.env.step(actions.numpy())
+                    gt = obs[:, sl["alpha_gt"]]
+                    e = direction_error_rad(est["alpha_mix"], gt)
+                    contact = obs[:, sl["contact"]].squeeze(-1) > 0.5
+                    err_before.append(e[~contact])
+                    err_during.append(e[contact])
+                    self.alg.process_env_step(torch.from_numpy(rew), torch.from_numpy(done), torch.from_numpy(tout))
+                    obs = torch.from_numpy(nobs)
+                    episodes += eps
+                t_collect = time.time() - t0
+                self.alg.compute_returns(obs)
+                losses = self.alg.update()
+                for ep in episodes:
+                    self.success.append(float(ep["success"]))
+                self.iteration += 1
+                dt = time.time() - t0
+                self.wall_s = wall0 + (time.time() - t_start)
+                eb, ed = torch.cat(err_before), torch.cat(err_during)
+                scalars = {f"loss/{k}": v for k, v in losses.items()}
+                scalars.update(
+                    {
+                        "perf/steps_per_s": cfg.num_steps_per_env * self.env.num_envs / dt,
+                        "perf/collect_s": t_collect,
+                        "perf/update_s": dt - t_collect,
+                        "curriculum/lambda": sr,
+                        "curriculum/start_scale": scale,
+                        "train/success_rate": sr,
+                        "artiest/err_before_rad": float(eb.mean()) if eb.numel() else float("nan"),
+                        "artiest/err_during_rad": float(ed.mean()) if ed.numel() else float("nan"),
+                        "artiest/err_entire_rad": float(torch.cat([eb, ed]).mean()),
+                        "policy/action_std": float(self.model.log_std.detach().exp().mean()),
+                        "train/wall_s": self.wall_s,
+                    }
+                )
+                if episodes:
+                    scalars["train/episode_success"] = float(np.mean([e["success"] for e in episodes]))
+                    scalars["train/open_fraction"] = float(np.mean([e["open_fraction"] for e in episodes]))
+                    for k in episodes[0]:
+                        if k.startswith("rew_"):
+                            scalars[f"reward/{k[4:]}"] = float(np.mean([e[k] for e in episodes]))
+                    scalars["reward/total"] = float(
+                        np.mean([sum(v for k, v in e.items() if k.startswith("rew_")) for e in episodes])
+                    )
+                for k, v in scalars.items():
+                    writer.add_scalar(k, v, self.iteration)
+                self._append_csv(csv_path, scalars)
+                last = scalars
+                bar.update(1)
+                bar.set_postfix(sr=f"{sr:.2f}", scale=f"{scale:.2f}", sps=f"{scalars['perf/steps_per_s']:.0f}")
+                if self.iteration % cfg.save_interval == 0:
+                    self.save()
+        finally:
+            self.save()
+            bar.close()
+            writer.close()
+            self.env.close()
+        return last
+
+    def _append_csv(self, path: Path, scalars: dict[str, float]) -> None:
+        row = {"iteration": self.iteration, **scalars}
+        new = not path.is_file()
+        with path.open("a", newline="") as f:
+            w = csv.writer(f)
+            if new:
+                w.writerow(["iteration", "json"])
+            w.writerow([self.iteration, json.dumps(row)])
+
+    def save(self) -> None:
+        extra = {"wall_s": self.wall_s, "success_history": list(self.success)}
+        save_checkpoint(self.log_dir / f"model_{self.iteration}.pt", self.alg, self.cfg, self.iteration, extra)
+        save_checkpoint(self.log_dir / "model_latest.pt", self.alg, self.cfg, self.iteration, extra)

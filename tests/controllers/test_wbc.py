@@ -1,0 +1,105 @@
+"""Sim-in-loop tests of the whole-body QP on the full Go2 + ViperX in MuJoCo (500 Hz)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.spatial.transform import Rotation
+
+from controllers.bench import pull_once
+from controllers.gripper import GripperConfig, gripper_force
+from controllers.kinematics import ee_pose_heading
+from controllers.simloop import SimLoop
+from controllers.wbc import WbcConfig, WholeBodyQP
+from openheart.contracts import Command, LowLevelController
+from openheart.lowlevel import make_low_level
+from robots import spec
+
+FINGER = 7 + spec.JOINT_NAMES.index("left_finger")
+
+
+def _cmd(
+    pos: np.ndarray, quat: np.ndarray, vel: tuple[float, float, float] = (0, 0, 0), close: bool = False
+) -> Command:
+    return Command(ee_pos_m=pos, ee_quat_xyzw=quat, base_vel=np.array(vel, dtype=float), gripper_close=close)
+
+
+@pytest.fixture()
+def loop() -> SimLoop:
+    return SimLoop(WholeBodyQP())
+
+
+def test_is_the_qp_low_level() -> None:
+    ctrl = make_low_level("qp")
+    assert isinstance(ctrl, WholeBodyQP)
+    assert isinstance(ctrl, LowLevelController)
+    assert ctrl.control_dt_s == pytest.approx(0.002)
+
+
+def test_stands_and_holds_height(loop: SimLoop) -> None:
+    state = loop.reset()
+    pos, quat = ee_pose_heading(state)
+    h0 = state.q[2]
+    heights = [loop.step(_cmd(pos, quat)).height_m for _ in range(2500)]
+    assert not loop.fell
+    assert np.max(np.abs(np.array(heights[500:]) - h0)) < 0.01
+    assert loop.violations == 0
+    assert loop.world.foot_contacts().all()
+
+
+def test_tracks_an_ee_target_while_standing(loop: SimLoop) -> None:
+    loop.reset()
+    pos = np.array([0.55, 0.12, 0.3])
+    quat = Rotation.from_euler("xyz", [0.0, 0.3, 0.2]).as_quat()
+    errs = [loop.step(_cmd(pos, quat)) for _ in range(1500)]
+    assert not loop.fell
+    assert np.mean([r.ee_err_m for r in errs[-500:]]) < 0.01
+    assert np.mean([r.ee_err_rad for r in errs[-500:]]) < 0.05
+
+
+def test_walks_forward_one_metre_within_ten_percent(loop: SimLoop) -> None:
+    state = loop.reset()
+    pos, quat = ee_pose_heading(state)
+    x0 = state.q[0]
+    vx, walk_s = 0.4, 2.5
+    for i in range(int((walk_s + 1.0) / 0.002)):
+        loop.step(_cmd(pos, quat, (vx if i * 0.002 < walk_s else 0.0, 0.0, 0.0)))
+    assert not loop.fell
+    travelled = loop.world.q_pinocchio()[0] - x0
+    assert travelled == pytest.approx(vx * walk_s, rel=0.1)
+    assert abs(loop.world.q_pinocchio()[1]) < 0.05
+    assert loop.violations == 0
+
+
+def test_turns_in_place(loop: SimLoop) -> None:
+    state = loop.reset()
+    pos, quat = ee_pose_heading(state)
+    wz, turn_s = 0.6, 2.5
+    for i in range(int((turn_s + 1.0) / 0.002)):
+        loop.step(_cmd(pos, quat, (0.0, 0.0, wz if i * 0.002 < turn_s else 0.0)))
+    assert not loop.fell
+    yaw = loop.world.robot_state().yaw_rad()
+    assert yaw == pytest.approx(wz * turn_s, rel=0.1)
+
+
+def test_holds_a_20_newton_pull_for_5_seconds() -> None:
+    result = pull_once(WbcConfig(), 20.0, 5.0)
+    assert result["held"], result
+
+
+def test_gripper_closes_and_opens(loop: SimLoop) -> None:
+    state = loop.reset()
+    pos, quat = ee_pose_heading(state)
+    for _ in range(300):
+        loop.step(_cmd(pos, quat, close=True))
+    assert loop.world.q_pinocchio()[FINGER] < 0.025
+    for _ in range(300):
+        loop.step(_cmd(pos, quat, close=False))
+    assert loop.world.q_pinocchio()[FINGER] > 0.05
+    assert loop.violations == 0
+
+
+def test_gripper_force_is_limited() -> None:
+    cfg = GripperConfig()
+    assert gripper_force(True, 0.05, 0.0, cfg) == pytest.approx(-cfg.squeeze_n)
+    assert abs(gripper_force(False, 0.0, -5.0, cfg)) <= cfg.max_force_n

@@ -1,0 +1,71 @@
+"""GAE against hand-computed numbers, ArtIEst gating and loss masking, the VAE loss."""
+
+from __future__ import annotations
+
+import math
+
+import torch
+
+from planner.networks import ArtIEst, ArtiestOut, ModelConfig, artiest_loss, direction_error_rad
+from planner.ppo import RolloutStorage
+
+
+def test_gae_by_hand() -> None:
+    st = RolloutStorage(2, 1, 1, 1, 1, 1)
+    st.rewards[:, 0] = torch.tensor([1.0, 2.0])
+    st.values[:, 0] = torch.tensor([0.5, 1.0])
+    st.dones[:, 0] = torch.tensor([0.0, 0.0])
+    st.step = 2
+    gamma, lam = 0.9, 0.8
+    st.compute_returns(torch.tensor([2.0]), gamma, lam)
+    d1 = 2.0 + 0.9 * 2.0 - 1.0  # 2.8
+    d0 = 1.0 + 0.9 * 1.0 - 0.5  # 1.4
+    a0 = d0 + 0.9 * 0.8 * d1  # 3.416
+    assert math.isclose(float(st.advantages[1, 0]), d1, rel_tol=1e-6)
+    assert math.isclose(float(st.advantages[0, 0]), a0, rel_tol=1e-6)
+    assert math.isclose(float(st.returns[0, 0]), a0 + 0.5, rel_tol=1e-6)
+
+
+def test_gae_stops_at_done() -> None:
+    st = RolloutStorage(2, 1, 1, 1, 1, 1)
+    st.rewards[:, 0] = torch.tensor([1.0, 2.0])
+    st.values[:, 0] = torch.tensor([0.5, 1.0])
+    st.dones[:, 0] = torch.tensor([1.0, 0.0])
+    st.step = 2
+    st.compute_returns(torch.tensor([0.0]), 0.9, 0.8)
+    assert math.isclose(float(st.advantages[0, 0]), 1.0 - 0.5, rel_tol=1e-6)
+
+
+def test_gate_mixes_between_estimates() -> None:
+    cfg = ModelConfig()
+    art = ArtIEst(cfg, safe_dim=6)
+    b = 5
+    out = art(
+        torch.randn(b, 43), torch.randn(b, cfg.latent_dim), torch.randn(b, 12), torch.randn(b, 5), torch.randn(b, 9)
+    )
+    assert torch.all((out.gamma >= 0) & (out.gamma <= 1))
+    expect = (1 - out.gamma) * out.alpha_ext + out.gamma * out.alpha_prop
+    torch.testing.assert_close(out.alpha_mix, expect)
+
+
+def test_prop_loss_only_while_opening() -> None:
+    gt = torch.zeros(2, 3)
+    ext = torch.zeros(2, 3)
+    prop = torch.tensor([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0]])
+    out = ArtiestOut(ext, prop, torch.zeros(2, 1), ext)
+    _, logs = artiest_loss(out, gt, torch.tensor([0.0, 1.0]), "gated")
+    assert math.isclose(float(logs["artiest_prop_mse"]), 4.0)  # only the second (opening) sample
+    _, logs = artiest_loss(out, gt, torch.tensor([0.0, 0.0]), "gated")
+    assert float(logs["artiest_prop_mse"]) == 0.0
+
+
+def test_ablation_variants() -> None:
+    for mode in ("mono", "ext_only"):
+        art = ArtIEst(ModelConfig(artiest_mode=mode), safe_dim=6)
+        out = art(torch.randn(3, 43), torch.randn(3, 16), torch.randn(3, 12), torch.randn(3, 5), torch.randn(3, 9))
+        torch.testing.assert_close(out.alpha_mix, out.alpha_ext)
+
+
+def test_direction_error() -> None:
+    e = direction_error_rad(torch.tensor([[1.0, 0, 0], [0, 2.0, 0]]), torch.tensor([[1.0, 0, 0], [1.0, 0, 0]]))
+    torch.testing.assert_close(e, torch.tensor([0.0, math.pi / 2]))

@@ -1,0 +1,39 @@
+"""A tiny training run (two PPO iterations, in-process) writes checkpoints a planner can load."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+
+from openheart.contracts import ObjectPerception
+from planner.articulated import procedural_objects
+from planner.config import TrainConfig, load_config
+from planner.policy import LearnedPlanner
+from planner.runner import Runner
+
+
+def test_two_iterations_and_reload(tmp_path: Path, monkeypatch) -> None:
+    objs = procedural_objects("test", tmp_path / "objs")[:2]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    cfg = dataclasses.replace(TrainConfig(), num_workers=0, envs_per_worker=2, num_steps_per_env=4, save_interval=1)
+    runner = Runner(cfg, tmp_path / "run")
+    last = runner.learn(2, progress=False)
+    assert runner.iteration == 2
+    assert "loss/surrogate" in last
+    ck = tmp_path / "run" / "model_latest.pt"
+    assert ck.is_file() and (tmp_path / "run" / "config.json").is_file()
+    assert load_config(tmp_path / "run" / "config.json") == cfg
+    planner = LearnedPlanner.from_checkpoint(ck)
+    from controllers.ideal import IdealTracker
+
+    tr = IdealTracker(objs[0].xml_path)
+    tr.reset(np.array([-1.0, 0.0]), 0.0, np.random.default_rng(0))
+    s = tr.robot_state()
+    perc = ObjectPerception(
+        objs[0].handle_corners_world, objs[0].panel_corners_world, s.base_pos_world, s.base_quat_xyzw
+    )
+    planner.reset(s, perc, seed=0)
+    cmd = planner.act(s, perc)
+    assert cmd.is_finite()
