@@ -23,12 +23,12 @@ task                target                                 kp     kd    weight
 ==================  =====================================  =====  ====  ======
 stance feet         touch-down point (world)               100    20    hard
 swing feet          swing trajectory (world)               900    60    10
-trunk position      integrated command (x, y), height (z)  400    40    10
-trunk orientation   roll = pitch = 0, integrated yaw       400    40    10
+trunk position      integrated command (x, y), height (z)  400    40    100
+trunk orientation   roll = pitch = 0, integrated yaw       400    40    100
 EE position         command, heading frame -> world        900    60    10
 EE orientation      command, heading frame -> world        400    40    1
 leg posture         nominal stance joints                  100    20    1e-3
-arm posture         folded arm joints                      25     10    1e-3
+arm posture         folded arm joints                      25     10    0.05
 joint torques       0                                      -      -     1e-5 / [N m]^2
 contact forces      0 (tangential: extra 1e-4)             -      -     1e-6 / [N]^2
 ==================  =====================================  =====  ====  ======

@@ -19,6 +19,7 @@ period is a missed deadline and the previous one is held.
 
 from __future__ import annotations
 
+import json
 import math
 import time
 from dataclasses import dataclass
@@ -44,7 +45,7 @@ from openheart.services.controller import damping_command
 from openheart.services.runtime import ServiceBase, Stopped, Tag
 from openheart.services.schedule import Schedule
 from openheart.services.simnode import SimNode, episode_summary, start_pose
-from openheart.services.summary import EpisodeSummary
+from openheart.services.summary import EpisodeSummary, Timings
 from openheart.transport import Bus
 
 CLOCKS = {"lockstep": Clock.LOCKSTEP, "realtime": Clock.REALTIME}
@@ -126,6 +127,8 @@ class SimService(ServiceBase):
         self._shutdown = False
         self.episodes = 0
         self.last_summary: EpisodeSummary | None = None
+        self._overruns = 0
+        self._t_publish, self._t_wait, self._t_physics = Timings(), Timings(), Timings()
         self.announce()
 
     def stats(self) -> dict[str, Any]:
@@ -167,6 +170,8 @@ class SimService(ServiceBase):
         rejected0 = self.rejects.total
         fell = False
         video: _Video | None = None
+        self._overruns = 0
+        self._t_publish, self._t_wait, self._t_physics = Timings(), Timings(), Timings()
         try:
             self.node.load(req.object_name or None)
             self.node.reset(start_pose(self.cfg.start, self.node.obj is not None, req.seed))
@@ -198,7 +203,16 @@ class SimService(ServiceBase):
             fell=fell,
             rejected_messages=self.rejects.total - rejected0,
             aborted=aborted,
-            extra=self._peer_stats() | ({"video": str(video.path), "video_frames": video.frames} if video else {}),
+            extra={
+                "sim_overruns": self._overruns,
+                "sim_timing": {
+                    "publish": self._t_publish.to_dict(),
+                    "wait_joint_command": self._t_wait.to_dict(),
+                    "physics": self._t_physics.to_dict(),
+                },
+                **self._peer_stats(),
+                **({"video": str(video.path), "video_frames": video.frames} if video else {}),
+            },
             **counters,
         )
         self.episode_message(EpisodeControl(EpisodeAction.END, req.episode, req.seed, sender=Role.SIM, stamp_s=self.node.time_s))
@@ -310,13 +324,21 @@ class SimService(ServiceBase):
     def _lockstep(self, schedule: Schedule, n_steps: int, counters: dict[str, int], video: _Video | None) -> tuple[int, bool]:
         node, cs = self.node, schedule.control_steps
         ticks = 0
+        clock = time.perf_counter
         while node.k < n_steps:
             k = node.k
+            t0 = clock()
             ticks += self._publish(schedule)
+            t1 = clock()
             j = self._joint_command(k, time.monotonic() + self.cfg.step_timeout_s, counters)
             if j is None:
                 raise _Abort(f"no joint command for step {k} within {self.cfg.step_timeout_s} s")
+            t2 = clock()
             node.advance(j, cs)
+            t3 = clock()
+            self._t_publish.add(t1 - t0)
+            self._t_wait.add(t2 - t1)
+            self._t_physics.add(t3 - t2)
             if video is not None:
                 video.maybe_frame(k, node.k)
             if node.fell():
@@ -347,7 +369,7 @@ class SimService(ServiceBase):
             if now < tick_at:
                 time.sleep(tick_at - now)
             elif now > tick_at + period:  # the simulator itself fell behind: re-anchor the clock
-                counters["sim_overruns"] = counters.get("sim_overruns", 0) + 1
+                self._overruns += 1
                 t0 += math.floor((now - tick_at) / period) * period
             k = node.k
             ticks += self._publish(schedule)
@@ -358,14 +380,13 @@ class SimService(ServiceBase):
             held = j
 
     def _peer_stats(self) -> dict[str, Any]:
+        """Each peer's counters (best effort: a peer that does not answer is left out)."""
         out: dict[str, Any] = {}
         for name in self.cfg.peers:
             try:
-                import json
-
                 replies = self.bus.query(self.keys.stats(name), timeout_s=1.0)
                 if replies:
                     out[name] = json.loads(replies[0])
-            except (OpenHeartError, ValueError) as e:
+            except Exception as e:  # a stats query must never fail an episode
                 self.log.debug("no stats from %s: %s", name, e)
         return out
