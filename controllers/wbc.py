@@ -38,9 +38,10 @@ contact forces      0 (tangential: extra 1e-4)             -      -     1e-6 / [
 
 from __future__ import annotations
 
+import logging
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pinocchio as pin
@@ -50,8 +51,14 @@ from controllers.gait import GaitConfig, TrotScheduler, foothold, swing_referenc
 from controllers.gripper import GripperConfig, gripper_force
 from controllers.kinematics import rot_z, yaw_of_quat_xyzw
 from openheart.contracts import N_ACTUATORS, Command, JointCommand, RobotState
+from openheart.world import PHYSICS_DT_S
 from robots import spec
 from robots.loaders import placo_robot, standing_configuration
+
+log = logging.getLogger(__name__)
+
+#: Base velocity commands are clipped to this (vx [m/s], vy [m/s], yaw rate [rad/s]).
+_MAX_BASE_VEL = np.array([1.0, 0.6, 1.5])
 
 _ACT_IN_JOINTS = np.array([spec.JOINT_NAMES.index(n) for n in spec.ACTUATOR_NAMES])
 _LEFT_FINGER_ACT = spec.ACTUATOR_NAMES.index("left_finger")
@@ -184,10 +191,17 @@ class WholeBodyQP:
 
     name = "qp"
 
-    def __init__(self, control_dt_s: float = 0.002, config: WbcConfig | None = None) -> None:
+    def __init__(
+        self, control_dt_s: float = 0.002, config: WbcConfig | None = None, physics_dt_s: float = PHYSICS_DT_S
+    ) -> None:
         cfg = config if config is not None else WbcConfig()
+        if cfg.control_dt_s != control_dt_s:
+            cfg = replace(cfg, control_dt_s=float(control_dt_s))
         self.config = cfg
         self.control_dt_s = float(control_dt_s)
+        self.physics_dt_s = float(physics_dt_s)
+        self.rejected_commands = 0
+        self._last_good_command = Command.default()
         q0 = standing_configuration()
         self._height_m = cfg.trunk_height_m if cfg.trunk_height_m is not None else float(q0[2])
         self._scheduler = TrotScheduler(cfg.gait)
@@ -214,8 +228,8 @@ class WholeBodyQP:
         damping = np.zeros(robot.model.nv)
         friction = np.zeros(robot.model.nv)
         for j in spec.JOINTS:
-            # MuJoCo treats joint damping implicitly: it adds D dt to the effective inertia.
-            robot.set_rotor_inertia(j.name, j.armature + j.damping * cfg.control_dt_s)
+            # MuJoCo treats joint damping implicitly: it adds D dt_physics to the effective inertia.
+            robot.set_rotor_inertia(j.name, j.armature + j.damping * self.physics_dt_s)
             vi = 6 + spec.JOINT_NAMES.index(j.name)
             damping[vi] = j.damping
             friction[vi] = j.frictionloss
@@ -314,6 +328,35 @@ class WholeBodyQP:
             self._contacts[k].active = True
         self._tau_prev = np.zeros(N_ACTUATORS)
         self._expected_ee_force_heading_n = np.zeros(3)
+        self._ee_ref_p = None
+        self._ee_ref_R = None
+        self._ee_force_est = np.zeros(3)
+        self._omega_body = np.zeros(3)
+        self._last_good_command = Command.default()
+
+    def _sanitize(self, command: Command) -> Command:
+        """The command to track: a non-finite one (or a degenerate quaternion) is rejected,
+        counted and logged, and the last good command is kept; the quaternion is normalised."""
+        qn = float(np.linalg.norm(command.ee_quat_xyzw)) if command.is_finite() else 0.0
+        if qn < 0.5 or qn > 2.0:
+            self.rejected_commands += 1
+            if self.rejected_commands <= 5 or self.rejected_commands % 1000 == 0:
+                log.warning(
+                    "rejected command seq=%d (non-finite or bad quaternion); %d so far",
+                    command.seq,
+                    self.rejected_commands,
+                )
+            return self._last_good_command
+        good = Command(
+            ee_pos_m=command.ee_pos_m,
+            ee_quat_xyzw=command.ee_quat_xyzw / qn,
+            base_vel=np.clip(command.base_vel, -_MAX_BASE_VEL, _MAX_BASE_VEL),
+            gripper_close=command.gripper_close,
+            seq=command.seq,
+            stamp_s=command.stamp_s,
+        )
+        self._last_good_command = good
+        return good
 
     def _track_ee(
         self, q: np.ndarray, v_world: np.ndarray, R_wb: np.ndarray, R_wh: np.ndarray, command: Command
@@ -378,7 +421,11 @@ class WholeBodyQP:
         t0 = time.perf_counter()
         cfg = self.config
         dt = self.control_dt_s
+        command = self._sanitize(command)
         q, v = state.q, state.v
+        if not (np.all(np.isfinite(q)) and np.all(np.isfinite(v))):
+            log.error("non-finite robot state seq=%d: holding the previous torques", state.seq)
+            return JointCommand(tau_ff=self._tau_prev.copy(), stamp_s=state.stamp_s, seq=state.seq)
         robot = self._robot
         robot.state.q = q
         robot.state.qd = v

@@ -25,6 +25,7 @@ from typing import Protocol, runtime_checkable
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from openheart.errors import MessageError
 from robots import spec
 
 N_JOINTS = len(spec.JOINT_NAMES)  # 20: 12 leg + 6 arm + 2 fingers
@@ -34,7 +35,7 @@ N_ACTUATORS = len(spec.ACTUATOR_NAMES)  # 19: the right finger follows the left
 def _arr(x: object, shape: tuple[int, ...]) -> np.ndarray:
     a = np.asarray(x, dtype=np.float64)
     if a.shape != shape:
-        raise ValueError(f"expected shape {shape}, got {a.shape}")
+        raise MessageError(f"expected shape {shape}, got {a.shape}")
     return a
 
 

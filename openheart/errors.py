@@ -20,8 +20,8 @@ class ObjectFileError(OpenHeartError):
     """An articulated-object file (model or annotation) is missing or malformed."""
 
 
-class MessageError(OpenHeartError):
-    """A wire message failed validation (size, version, finiteness)."""
+class MessageError(OpenHeartError, ValueError):
+    """A message (on the wire or in memory) failed validation: size, version, shape, finiteness."""
 
 
 class ConfigError(OpenHeartError):

@@ -8,7 +8,8 @@ swaps the legged robot and QP for ``controllers.ideal.IdealTracker``.
 
 Success: the object opened to at least 33 % of its range within 15 s.
 ArtIEst direction error [rad]: angle between the planner's ``alpha_mix`` and the GT alpha,
-averaged before the gripper first touches the moving part, after, and over the episode.
+averaged over the steps before the gripper first touches the moving part ("before contact"),
+the steps where it touches it ("during contact"), and every step ("entire episode").
 """
 
 from __future__ import annotations
@@ -48,6 +49,7 @@ class EpisodeResult:
     open_fraction: float
     err_before: list[float] = field(default_factory=list)
     err_during: list[float] = field(default_factory=list)
+    err_entire: list[float] = field(default_factory=list)
     fell: bool = False
     wall_s: float = 0.0
 
@@ -137,7 +139,7 @@ def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s
     state = get_state()
     perception = _perception(obj, state, state.stamp_s)
     planner.reset(state, perception, seed)
-    touched = False
+    touched = in_contact = False
     last_odom = state.stamp_s
     for k in range(n_steps):
         state = get_state(k)
@@ -149,7 +151,11 @@ def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s
         if est is not None:
             rot = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
             err = _angle(est, rot.T @ alpha_now(obj, data, jidx))
-            (res.err_during if touched else res.err_before).append(err)
+            res.err_entire.append(err)
+            if in_contact:
+                res.err_during.append(err)
+            elif not touched:
+                res.err_before.append(err)
         if low_level == "ideal":
             tr.step(cmd)
         else:
@@ -161,7 +167,8 @@ def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s
             if world.base_height_m() < FALL_HEIGHT_M:
                 res.fell = True
                 break
-        touched = touched or contact(data)
+        in_contact = contact(data)
+        touched = touched or in_contact
         res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
     res.success = res.open_fraction >= SUCCESS_FRACTION
     res.wall_s = time.time() - t_wall
@@ -171,6 +178,7 @@ def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s
 def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
     before = [e for r in results for e in r.err_before]
     during = [e for r in results for e in r.err_during]
+    entire = [e for r in results for e in r.err_entire]
     return {
         "split": split,
         "low_level": low_level,
@@ -180,7 +188,7 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "mean_open_fraction": float(np.mean([r.open_fraction for r in results])) if results else 0.0,
         "artiest_err_before_rad": float(np.mean(before)) if before else None,
         "artiest_err_during_rad": float(np.mean(during)) if during else None,
-        "artiest_err_entire_rad": float(np.mean(before + during)) if before or during else None,
+        "artiest_err_entire_rad": float(np.mean(entire)) if entire else None,
         "falls": int(sum(r.fell for r in results)),
         "wall_s": float(sum(r.wall_s for r in results)),
     }

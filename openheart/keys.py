@@ -3,7 +3,8 @@
 Everything one robot exchanges lives under ``openheart/<robot>/``, so two robots (or two
 simulations) can share a network by choosing different names::
 
-    openheart/<robot>/state            RobotState        sim -> controller, planner
+    openheart/<robot>/state            RobotState        sim -> controller (every control period)
+    openheart/<robot>/planner_state    RobotState        sim -> planner (the planner ticks only, 50 Hz)
     openheart/<robot>/perception       ObjectPerception  sim -> planner
     openheart/<robot>/command          Command           planner -> controller
     openheart/<robot>/joint_command    JointCommand      controller -> sim
@@ -54,6 +55,11 @@ class Keys:
     @property
     def state(self) -> str:
         return f"{self.prefix}/state"
+
+    @property
+    def planner_state(self) -> str:
+        """The states of the planner ticks (a copy of those on :attr:`state`): the planner wakes at 50 Hz only."""
+        return f"{self.prefix}/planner_state"
 
     @property
     def perception(self) -> str:

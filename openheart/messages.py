@@ -137,7 +137,9 @@ def _check(buf: bytes, kind: Kind) -> Header:
     if h.kind != kind:
         raise MessageError(f"expected a {kind.name} message, got kind {h.kind}")
     if h.payload_len != len(buf) - HEADER_SIZE:
-        raise MessageError(f"{kind.name}: header says {h.payload_len} payload bytes, message has {len(buf) - HEADER_SIZE}")
+        raise MessageError(
+            f"{kind.name}: header says {h.payload_len} payload bytes, message has {len(buf) - HEADER_SIZE}"
+        )
     if kind in _FIXED_F64 and h.payload_len != 8 * _FIXED_F64[kind]:
         raise MessageError(f"{kind.name}: payload of {h.payload_len} bytes, expected {8 * _FIXED_F64[kind]}")
     allowed = _ALLOWED_FLAGS.get(kind)
@@ -167,7 +169,9 @@ class _Writer:
     def finish(self, flags: int, seq: int, stamp_s: float) -> bytes:
         if not 0 <= seq <= _U64_MAX:
             raise MessageError(f"{self.kind.name}: seq {seq} out of u64 range")
-        HEADER.pack_into(self.buf, 0, MAGIC, SCHEMA_VERSION, self.kind, flags, len(self.buf) - HEADER_SIZE, seq, stamp_s)
+        HEADER.pack_into(
+            self.buf, 0, MAGIC, SCHEMA_VERSION, self.kind, flags, len(self.buf) - HEADER_SIZE, seq, stamp_s
+        )
         return bytes(self.buf)
 
 

@@ -31,7 +31,9 @@ def make_planner(name: str, **kwargs: object) -> Planner:
         try:
             from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
         except ImportError as e:
-            raise ConfigError(f"the learned planner is not available in this installation ({e}); use --planner scripted") from e
+            raise ConfigError(
+                f"the learned planner is not available in this installation ({e}); use --planner scripted"
+            ) from e
         checkpoint = kwargs.pop("checkpoint", None) or DEFAULT_CHECKPOINT
         path = Path(str(checkpoint))
         if not path.is_file():

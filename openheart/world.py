@@ -176,10 +176,17 @@ class World:
         mujoco.mj_forward(self.model, self.data)
 
     @staticmethod
-    def base_rotation(q: np.ndarray) -> np.ndarray:
-        from scipy.spatial.transform import Rotation
-
-        return Rotation.from_quat(q[3:7]).as_matrix()
+    def base_rotation(q_or_quat: np.ndarray) -> np.ndarray:
+        """Base rotation matrix from a Pinocchio q (27,) or an xyzw quaternion (4,)."""
+        quat = q_or_quat[3:7] if len(q_or_quat) > 4 else q_or_quat
+        x, y, z, w = (float(c) for c in quat)
+        return np.array(
+            [
+                [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
+            ]
+        )
 
     def q_pinocchio(self) -> np.ndarray:
         """Robot configuration in Pinocchio's convention, shape (27,)."""
@@ -194,7 +201,8 @@ class World:
         """Robot velocity in Pinocchio's convention (body-frame base twist), shape (26,)."""
         d = self.idx.free_dof
         v = np.empty(6 + len(spec.JOINT_NAMES))
-        rot = self.data.xmat[self.idx.base_body].reshape(3, 3)
+        a = self.idx.free_qpos
+        rot = self.base_rotation(quat_wxyz_to_xyzw(self.data.qpos[a + 3 : a + 7]))
         v[:3] = rot.T @ self.data.qvel[d : d + 3]
         v[3:6] = self.data.qvel[d + 3 : d + 6]
         v[6:] = self.data.qvel[self.idx.joint_dof]

@@ -184,7 +184,8 @@ class ScriptedPlanner:
         """(R_world_heading (3, 3), base position (3,)) from the perception's odometry."""
         yaw = _yaw(np.asarray(perception.base_quat_xyzw))
         c, s = math.cos(yaw), math.sin(yaw)
-        return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]), np.asarray(perception.base_pos_world, dtype=float)
+        rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        return rot, np.asarray(perception.base_pos_world, dtype=float)
 
     def _world_from_heading(self, perception: ObjectPerception, p_heading: np.ndarray) -> np.ndarray:
         rot, pos = self._heading(perception)

@@ -113,6 +113,16 @@ def _floats(text: str | None, n: int, what: str, path: Path) -> np.ndarray:
     return vals
 
 
+def _number(text: str, what: str, path: Path) -> float:
+    try:
+        x = float(text)
+    except ValueError as e:
+        raise RobotDescriptionError(f"{path}: {what} is not a number: {text!r}") from e
+    if not np.isfinite(x):
+        raise RobotDescriptionError(f"{path}: {what} is not finite: {text!r}")
+    return x
+
+
 def parse_go2_urdf(path: Path) -> RobotTree:
     """Parse Unitree's Go2 URDF into a :class:`RobotTree` (collision meshes kept)."""
     if not path.is_file():
@@ -132,10 +142,13 @@ def parse_go2_urdf(path: Path) -> RobotTree:
             com = _floats(origin.get("xyz") if origin is not None else "0 0 0", 3, f"{name} com", path)
             rpy = _floats(origin.get("rpy", "0 0 0") if origin is not None else "0 0 0", 3, "rpy", path)
             m_el = inertial.find("mass")
-            mass = float(m_el.get("value", "0")) if m_el is not None else 0.0
+            mass = _number(m_el.get("value", "0"), f"link {name} mass", path) if m_el is not None else 0.0
             i_el = inertial.find("inertia")
             if i_el is not None:
-                g = {k: float(i_el.get(k, "0")) for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
+                g = {
+                    k: _number(i_el.get(k, "0"), f"link {name} inertia {k}", path)
+                    for k in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")
+                }
                 inertia = np.array(
                     [
                         [g["ixx"], g["ixy"], g["ixz"]],
@@ -175,10 +188,14 @@ def parse_go2_urdf(path: Path) -> RobotTree:
                 xyz=_floats(origin.get("xyz", "0 0 0") if origin is not None else "0 0 0", 3, "xyz", path),
                 rpy=_floats(origin.get("rpy", "0 0 0") if origin is not None else "0 0 0", 3, "rpy", path),
                 axis=_floats(axis_el.get("xyz") if axis_el is not None else "0 0 0", 3, "axis", path),
-                lower=float(lim.get("lower", "0")) if lim is not None else 0.0,
-                upper=float(lim.get("upper", "0")) if lim is not None else 0.0,
-                effort=float(lim.get("effort", "0")) if lim is not None else 0.0,
-                velocity=float(lim.get("velocity", "0")) if lim is not None else 0.0,
+                lower=_number(lim.get("lower", "0"), f"joint {el.get('name')} lower", path) if lim is not None else 0.0,
+                upper=_number(lim.get("upper", "0"), f"joint {el.get('name')} upper", path) if lim is not None else 0.0,
+                effort=_number(lim.get("effort", "0"), f"joint {el.get('name')} effort", path)
+                if lim is not None
+                else 0.0,
+                velocity=_number(lim.get("velocity", "0"), f"joint {el.get('name')} velocity", path)
+                if lim is not None
+                else 0.0,
             )
         )
     # Drop frames that carry no mass and no child: lidar/radar mounts.
@@ -283,6 +300,8 @@ def build_tree() -> RobotTree:
             Geom("sphere", (spec.FOOT_RADIUS_M,), name=foot, friction=spec.FOOT_FRICTION, rgba="0.2 0.2 0.2 1")
         )
         tree.links[foot].sites[foot] = (0.0, 0.0, 0.0)
+    if spec.IMU_FRAME not in tree.links:
+        raise RobotDescriptionError(f"Go2 URDF lacks the {spec.IMU_FRAME!r} link")
     tree.links[spec.IMU_FRAME].sites[spec.IMU_FRAME] = (0.0, 0.0, 0.0)
     tree.links[spec.EE_FRAME].sites[spec.EE_FRAME] = (0.0, 0.0, 0.0)
     tree.joints = _depth_first(tree)
@@ -426,6 +445,10 @@ def _mj_body(tree: RobotTree, parent_el: ET.Element, joint: Joint | None, link: 
                 ga["quat"] = _fmt(g.quat_wxyz)
         if g.friction is not None:
             ga["friction"] = f"{g.friction!r} 0.005 0.0001"
+            if g.friction == 0.0:
+                # MuJoCo mixes equal-priority frictions with max(); a higher priority makes
+                # this geom's zero friction the one a contact uses (frictionless manipulator).
+                ga["priority"] = "1"
         if g.kind == "sphere" and g.name in spec.FOOT_FRAMES:
             ga["condim"] = "3"
         ga["mass"] = "0"

@@ -25,7 +25,10 @@ def _info(args: argparse.Namespace) -> int:
     from robots.loaders import pinocchio_model
 
     model = pinocchio_model()
+    from robots.description import go2_description_dir, parse_go2_urdf
+
     arm_mass = float(sum(link.mass for link in spec.ARM_LINKS))
+    go2_mass = parse_go2_urdf(go2_description_dir() / "urdf" / "go2.urdf").total_mass()
     world = World()
     fk = fk_agreement(args.configs)
     out = {
@@ -34,7 +37,7 @@ def _info(args: argparse.Namespace) -> int:
         "nv": int(model.nv),
         "nu": int(world.model.nu),
         "mass_kg": round(float(pin.computeTotalMass(model)), 6),
-        "mass_go2_kg": round(float(pin.computeTotalMass(model)) - arm_mass, 6),
+        "mass_go2_kg": round(go2_mass, 6),
         "mass_arm_kg": round(arm_mass, 6),
         "joint_names": list(spec.JOINT_NAMES),
         "actuator_names": list(spec.ACTUATOR_NAMES),

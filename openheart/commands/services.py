@@ -14,6 +14,7 @@ import logging
 from pathlib import Path
 
 from openheart.keys import DEFAULT_ROBOT
+from openheart.transport import ZenohSettings
 
 log = logging.getLogger(__name__)
 
@@ -36,8 +37,9 @@ def _add_common(p: argparse.ArgumentParser) -> None:
     g.add_argument("--lease-ms", type=int, default=None, help="link lease [ms]: how soon a silent peer counts as gone")
 
 
-def _settings(args: argparse.Namespace, default_listen: tuple[str, ...] | None, default_connect: tuple[str, ...] | None):  # type: ignore[no-untyped-def]
-    from openheart.transport import ZenohSettings
+def _settings(
+    args: argparse.Namespace, default_listen: tuple[str, ...] | None, default_connect: tuple[str, ...] | None
+) -> ZenohSettings:
 
     listen, connect = _endpoints(args.listen), _endpoints(args.connect)
     if listen is None and connect is None and args.zenoh_config is None:
@@ -51,7 +53,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     s = sub.add_parser("sim", help="simulator service: MuJoCo physics, publishes state and perception")
     s.add_argument("--clock", choices=("lockstep", "realtime"), default="lockstep", help="default clock of episodes")
     s.add_argument("--object", default=None, help="object to preload (a RESET names the episode's object)")
-    s.add_argument("--start", choices=("near", "paper"), default="near", help="start pose: near the object, or the paper's box")
+    s.add_argument(
+        "--start", choices=("near", "paper"), default="near", help="start pose: near the object, or the paper's box"
+    )
     s.add_argument("--peers", default="controller,planner", help="services that must be up before an episode starts")
     s.add_argument("--step-timeout", type=float, default=10.0, help="lockstep: longest wait for a joint command [s]")
     s.add_argument("--start-timeout", type=float, default=60.0, help="longest wait for the peers at episode start [s]")
@@ -62,7 +66,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     c = sub.add_parser("controller", help="controller service: low level at its rate, publishes joint commands")
     c.add_argument("--low-level", default="qp", help="qp (whole-body QP, default), learned, or pd (joint PD stand)")
     c.add_argument("--checkpoint", type=Path, default=None, help="learned low level's checkpoint")
-    c.add_argument("--command-timeout", type=float, default=10.0, help="lockstep: longest wait for a planner command [s]")
+    c.add_argument(
+        "--command-timeout", type=float, default=10.0, help="lockstep: longest wait for a planner command [s]"
+    )
     _add_common(c)
     c.set_defaults(handler=_controller)
 
@@ -87,7 +93,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--out", type=Path, default=None, help="write summary.json (and logs/, video.mp4) here")
     r.add_argument("--video", action="store_true", help="record an MP4 (needs --out)")
     r.add_argument("--inprocess", action="store_true", help="run the same episode in this process, without Zenoh")
-    r.add_argument("--attach", action="store_true", help="drive services that are already running instead of starting them")
+    r.add_argument(
+        "--attach", action="store_true", help="drive services that are already running instead of starting them"
+    )
     r.add_argument("--startup-timeout", type=float, default=120.0, help="longest wait for the services to come up [s]")
     r.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     _add_common(r)
@@ -121,10 +129,14 @@ def _controller(args: argparse.Namespace) -> int:
     from openheart.transport import DEFAULT_ENDPOINT, ZenohBus
 
     kwargs = {"checkpoint": args.checkpoint} if args.checkpoint is not None else {}
-    low_level = make_low_level(args.low_level, **kwargs)
+
+    def fresh_low_level():  # type: ignore[no-untyped-def]
+        return make_low_level(args.low_level, **kwargs)
+
+    low_level = fresh_low_level()  # fails now on a bad name or checkpoint, not at the first episode
     keys = Keys(args.robot)
     bus = ZenohBus(_settings(args, None, (DEFAULT_ENDPOINT,)))
-    return run_service(lambda: ControllerService(bus, keys, low_level, args.command_timeout), bus)
+    return run_service(lambda: ControllerService(bus, keys, low_level, fresh_low_level, args.command_timeout), bus)
 
 
 def _make_planner(name: str, mode: str, checkpoint: Path | None):  # type: ignore[no-untyped-def]
@@ -206,7 +218,9 @@ def _run_inprocess(args: argparse.Namespace) -> dict:  # type: ignore[type-arg]
 
     kwargs = {"checkpoint": args.low_level_checkpoint} if args.low_level_checkpoint is not None else {}
     ep = Episode(
-        SimNode(args.object), make_low_level(args.low_level, **kwargs), _make_planner(args.planner, args.mode, args.checkpoint)
+        SimNode(args.object),
+        make_low_level(args.low_level, **kwargs),
+        _make_planner(args.planner, args.mode, args.checkpoint),
     )
     ep.reset(args.seed, args.start)
     return ep.run(args.seconds).to_dict()

@@ -13,6 +13,7 @@ newest is answered (the skipped ones are counted).
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -42,7 +43,9 @@ SAFE_KD = 2.0  # [N m s/rad]
 
 def damping_command(state: RobotState) -> JointCommand:
     """Zero torque plus joint damping: what the motors get when the low level fails."""
-    return JointCommand(tau_ff=np.zeros(N_ACTUATORS), kd=np.full(N_ACTUATORS, SAFE_KD), stamp_s=state.stamp_s, seq=state.seq)
+    return JointCommand(
+        tau_ff=np.zeros(N_ACTUATORS), kd=np.full(N_ACTUATORS, SAFE_KD), stamp_s=state.stamp_s, seq=state.seq
+    )
 
 
 def _finite(j: JointCommand) -> bool:
@@ -54,10 +57,15 @@ class ControllerNode:
 
     Args:
         low_level: any :class:`~openheart.contracts.LowLevelController`.
+        rebuild: optional factory of the same low level: then every :meth:`reset` after the
+            first builds a fresh one, so no state can leak from one episode into the next
+            (what makes consecutive lockstep episodes bit-identical).
     """
 
-    def __init__(self, low_level: LowLevelController) -> None:
+    def __init__(self, low_level: LowLevelController, rebuild: Callable[[], LowLevelController] | None = None) -> None:
         self.low_level = low_level
+        self._rebuild = rebuild
+        self._used = False
         self.timings = Timings()
         self.nonfinite_outputs = 0
 
@@ -66,6 +74,9 @@ class ControllerNode:
         return float(self.low_level.control_dt_s)
 
     def reset(self, state: RobotState) -> None:
+        if self._rebuild is not None and self._used:
+            self.low_level = self._rebuild()
+        self._used = True
         self.low_level.reset(state)
         self.timings.clear()
 
@@ -97,13 +108,21 @@ class ControllerService(ServiceBase):
         bus: transport session.
         keys: the robot's keys.
         low_level: the controller to run.
+        rebuild: optional factory of the same controller: a fresh one for every episode.
         command_timeout_s: lockstep: longest wait for the planner's command of a tick [s]
             (after that the last command is used and the miss is counted).
     """
 
-    def __init__(self, bus: Bus, keys: Keys, low_level: LowLevelController, command_timeout_s: float = 10.0) -> None:
+    def __init__(
+        self,
+        bus: Bus,
+        keys: Keys,
+        low_level: LowLevelController,
+        rebuild: Callable[[], LowLevelController] | None = None,
+        command_timeout_s: float = 10.0,
+    ) -> None:
         super().__init__("controller", bus, keys)
-        self.node = ControllerNode(low_level)
+        self.node = ControllerNode(low_level, rebuild)
         self.command_timeout_s = command_timeout_s
         self._pub = bus.publisher(keys.joint_command)
         self._state_codec, self._cmd_codec, self._jc_codec = StateCodec(), CommandCodec(), JointCommandCodec()
@@ -169,7 +188,9 @@ class ControllerService(ServiceBase):
             self._pending = None
             self._last_seq = -1
             self.episode_message(
-                EpisodeControl(EpisodeAction.READY, msg.episode, period_s=self.node.control_dt_s, sender=Role.CONTROLLER)
+                EpisodeControl(
+                    EpisodeAction.READY, msg.episode, period_s=self.node.control_dt_s, sender=Role.CONTROLLER
+                )
             )
         return True
 
@@ -241,7 +262,9 @@ class ControllerService(ServiceBase):
         if time.monotonic() - since < self.command_timeout_s:
             return
         self.command_timeouts += 1
-        self.log.warning("no command for step %d within %.1f s; holding the last one", state.seq, self.command_timeout_s)
+        self.log.warning(
+            "no command for step %d within %.1f s; holding the last one", state.seq, self.command_timeout_s
+        )
         self._pending = None
         self._answer(state)
 

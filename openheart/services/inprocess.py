@@ -62,6 +62,8 @@ class Episode:
         planner: the planner; None holds ``Command.default()`` (stand still).
         hooks: called at every planner step.
         perception_dt_s: odometry refresh of the perception [s].
+        rebuild_low_level: optional factory of the same low level: each episode after the first
+            gets a fresh one (for a low level whose ``reset`` does not clear all its state).
     """
 
     def __init__(
@@ -72,9 +74,10 @@ class Episode:
         *,
         hooks: Sequence[PlannerHook] = (),
         perception_dt_s: float = PERCEPTION_DT_S,
+        rebuild_low_level: Callable[[], LowLevelController] | None = None,
     ) -> None:
         self.sim = sim
-        self.controller = ControllerNode(low_level)
+        self.controller = ControllerNode(low_level, rebuild_low_level)
         self.planner = None if planner is None else PlannerNode(planner)
         self.schedule = Schedule.of(
             sim.dt_s, low_level.control_dt_s, None if planner is None else planner.control_dt_s, perception_dt_s

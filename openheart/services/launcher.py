@@ -150,6 +150,8 @@ class Stack:
         self.log_dir.mkdir(parents=True, exist_ok=True)
         per, own = self.endpoints()
         env = dict(os.environ, PYTHONUNBUFFERED="1")
+        # One thread per service: OpenMP pools that spin between solves steal the other cores.
+        env.setdefault("OMP_NUM_THREADS", "1")
         for service in self.cfg.services:
             f = open(self.log_dir / f"{service}.log", "wb")
             self._logs[service] = f
@@ -174,9 +176,9 @@ class Stack:
             return ""
         return "\n".join(path.read_text(errors="replace").splitlines()[-lines:])
 
-    def _check_children(self) -> None:
+    def _check_children(self, only: str | None = None) -> None:
         for name, p in self.procs.items():
-            if p.poll() is not None:
+            if (only is None or name == only) and p.poll() is not None:
                 raise ConfigError(f"the {name} service exited with code {p.returncode}:\n{self.log_tail(name)}")
 
     def wait_ready(self, timeout_s: float = 120.0) -> None:
@@ -209,7 +211,7 @@ class Stack:
         while time.monotonic() < end:
             item = self.inbox.get(timeout_s=0.5)
             if item is None:
-                self._check_children()
+                self._check_children(only="sim")  # the simulator reports a lost peer itself
                 continue
             try:
                 got, summary = decode_summary(item[1])
@@ -225,7 +227,9 @@ class Stack:
         """Stop every child (SHUTDOWN, SIGTERM, SIGKILL); returns their exit codes."""
         if self.bus is not None:
             try:
-                self._publish_episode(EpisodeControl(EpisodeAction.SHUTDOWN, self._episode, sender=Role.CLIENT).encode())
+                self._publish_episode(
+                    EpisodeControl(EpisodeAction.SHUTDOWN, self._episode, sender=Role.CLIENT).encode()
+                )
             except Exception as e:  # the session may already be gone; the signals below still work
                 log.debug("shutdown message not sent: %s", e)
         end = time.monotonic() + grace_s
@@ -297,7 +301,13 @@ def run_stack(req: RunRequest) -> dict[str, Any]:
 
 
 def attach(
-    settings: ZenohSettings, robot: str, object_name: str | None, seed: int, seconds: float, clock: str, timeout_s: float
+    settings: ZenohSettings,
+    robot: str,
+    object_name: str | None,
+    seed: int,
+    seconds: float,
+    clock: str,
+    timeout_s: float,
 ) -> dict[str, Any]:
     """Drive one episode on services that are already running (any host)."""
     keys = Keys(robot)

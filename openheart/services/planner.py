@@ -1,10 +1,10 @@
 """The planner: answers every planner-tick state with a command (50 Hz).
 
 :class:`PlannerNode` is the logic (used as is by the in-process runner);
-:class:`PlannerService` runs it over a bus: it subscribes to ``state``, ``perception`` and
-``episode`` and publishes ``command``. It decodes only the states flagged as planner ticks
-(the header says so), and in lockstep waits for the perception the simulator published
-for that step, so its inputs are the same as in one process.
+:class:`PlannerService` runs it over a bus: it subscribes to ``planner_state`` (the states of
+the planner ticks only, so it wakes at 50 Hz), ``perception`` and ``episode``, and publishes
+``command``. In lockstep it waits for the perception the simulator published for the same
+step, so its inputs are the ones it would get in one process.
 """
 
 from __future__ import annotations
@@ -89,7 +89,7 @@ class PlannerService(ServiceBase):
         self.node = PlannerNode(planner)
         self._pub = bus.publisher(keys.command)
         self._state_codec, self._perc_codec, self._cmd_codec = StateCodec(), PerceptionCodec(), CommandCodec()
-        bus.subscribe(keys.state, self.inbox, Tag.STATE)
+        bus.subscribe(keys.planner_state, self.inbox, Tag.STATE)
         bus.subscribe(keys.perception, self.inbox, Tag.PERCEPTION)
         self.episode = -1
         self.seed = 0

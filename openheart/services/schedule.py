@@ -60,7 +60,9 @@ class Schedule:
         perception = _steps(perception_dt_s, physics_dt_s, "perception")
         for n, what in ((planner, "planner"), (perception, "perception")):
             if n and n % control:
-                raise ConfigError(f"{what} period ({n} steps) is not a whole multiple of the control period ({control})")
+                raise ConfigError(
+                    f"{what} period ({n} steps) is not a whole multiple of the control period ({control})"
+                )
         return cls(physics_dt_s, control, planner, perception)
 
     def is_planner_tick(self, k: int) -> bool:

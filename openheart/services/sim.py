@@ -1,6 +1,7 @@
 """The simulator service: MuJoCo physics for one robot (and an optional object) over a bus.
 
-Publishes ``state`` every control period and ``perception`` at 10 Hz, applies the
+Publishes ``state`` every control period (and the planner ticks' states again on
+``planner_state``) and ``perception`` at 10 Hz, applies the
 ``joint_command`` answering each state, and runs episodes on request (``episode`` RESET).
 
 Episode protocol (both clocks)::
@@ -120,6 +121,7 @@ class SimService(ServiceBase):
         self.cfg = config or SimServiceConfig()
         self.node = SimNode(obj)
         self._pub_state = bus.publisher(keys.state)
+        self._pub_planner_state = bus.publisher(keys.planner_state)
         self._pub_perception = bus.publisher(keys.perception)
         self._pub_summary = bus.publisher(keys.summary)
         self._state_codec, self._perc_codec, self._jc_codec = StateCodec(), PerceptionCodec(), JointCommandCodec()
@@ -154,8 +156,11 @@ class SimService(ServiceBase):
                 self.handle_peer(payload)
             elif tag == Tag.STOP:
                 raise Stopped("signal")
-            elif tag == Tag.JOINT_COMMAND:
-                pass  # a late answer from the last episode
+            elif tag == Tag.JOINT_COMMAND:  # no episode runs: a late answer, or a bad message
+                try:
+                    self._jc_codec.decode(payload)
+                except MessageError as e:
+                    self.rejects.reject("joint_command", e)
         return 0
 
     # -- one episode -------------------------------------------------------------------------------
@@ -215,7 +220,9 @@ class SimService(ServiceBase):
             },
             **counters,
         )
-        self.episode_message(EpisodeControl(EpisodeAction.END, req.episode, req.seed, sender=Role.SIM, stamp_s=self.node.time_s))
+        self.episode_message(
+            EpisodeControl(EpisodeAction.END, req.episode, req.seed, sender=Role.SIM, stamp_s=self.node.time_s)
+        )
         self._pub_summary(encode_summary(req.episode, summary.to_dict(), self.node.time_s))
         self.last_summary = summary
         self.log.info(
@@ -230,16 +237,33 @@ class SimService(ServiceBase):
 
     def _video_path(self, episode: int) -> Path:
         assert self.cfg.video is not None
-        return self.cfg.video if self.episodes == 1 else self.cfg.video.with_name(f"{self.cfg.video.stem}_{episode}.mp4")
+        return (
+            self.cfg.video if self.episodes == 1 else self.cfg.video.with_name(f"{self.cfg.video.stem}_{episode}.mp4")
+        )
 
     def _begin(self, req: EpisodeControl, clock: Clock) -> Schedule:
         """BEGIN, then collect a READY from every required peer; the schedule they imply."""
         peers = set(self.cfg.peers)
         if not self.peers.wait_for(peers, self.cfg.start_timeout_s):
             raise _Abort(f"peers not up within {self.cfg.start_timeout_s} s: {sorted(peers - self.peers.alive())}")
+        self.log.info(
+            "episode %d begins: %s, seed %d, %s, %.2f s",
+            req.episode,
+            req.object_name or "robot only",
+            req.seed,
+            clock.name.lower(),
+            req.duration_s,
+        )
         self.episode_message(
             EpisodeControl(
-                EpisodeAction.BEGIN, req.episode, req.seed, req.object_name, req.duration_s, self.node.dt_s, Role.SIM, clock
+                EpisodeAction.BEGIN,
+                req.episode,
+                req.seed,
+                req.object_name,
+                req.duration_s,
+                self.node.dt_s,
+                Role.SIM,
+                clock,
             )
         )
         periods: dict[str, float] = {}
@@ -318,10 +342,15 @@ class SimService(ServiceBase):
         tick = schedule.is_planner_tick(k)
         if tick:
             flags |= STATE_PLANNER_TICK
-        self._pub_state(self._state_codec.encode(node.state(), flags))
+        msg = self._state_codec.encode(node.state(), flags)
+        if tick:  # the planner first: its command is on the critical path of this step
+            self._pub_planner_state(msg)
+        self._pub_state(msg)
         return tick
 
-    def _lockstep(self, schedule: Schedule, n_steps: int, counters: dict[str, int], video: _Video | None) -> tuple[int, bool]:
+    def _lockstep(
+        self, schedule: Schedule, n_steps: int, counters: dict[str, int], video: _Video | None
+    ) -> tuple[int, bool]:
         node, cs = self.node, schedule.control_steps
         ticks = 0
         clock = time.perf_counter
@@ -345,11 +374,13 @@ class SimService(ServiceBase):
                 return ticks, True
         return ticks, False
 
-    def _realtime(self, schedule: Schedule, n_steps: int, counters: dict[str, int], video: _Video | None) -> tuple[int, bool]:
+    def _realtime(
+        self, schedule: Schedule, n_steps: int, counters: dict[str, int], video: _Video | None
+    ) -> tuple[int, bool]:
         node, cs = self.node, schedule.control_steps
         period = schedule.control_dt_s
         # Step 0 waits as long as lockstep would (the controller warms up), then the clock starts.
-        ticks = self._publish(schedule)
+        ticks = int(self._publish(schedule))
         held = self._joint_command(0, time.monotonic() + self.cfg.step_timeout_s, counters)
         if held is None:
             raise _Abort(f"no joint command for step 0 within {self.cfg.step_timeout_s} s")

@@ -136,7 +136,10 @@ class SimNode:
 
     def _index_world(self) -> None:
         m, idx = self.world.model, self.world.idx
-        sensor = {n: int(m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, n)]) for n in ("imu_quat", "imu_gyro", "imu_acc")}
+        sensor = {
+            n: int(m.sensor_adr[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_SENSOR, n)])
+            for n in ("imu_quat", "imu_gyro", "imu_acc")
+        }
         self._s_quat = slice(sensor["imu_quat"], sensor["imu_quat"] + 4)
         self._s_gyro = slice(sensor["imu_gyro"], sensor["imu_gyro"] + 3)
         self._s_acc = slice(sensor["imu_acc"], sensor["imu_acc"] + 3)

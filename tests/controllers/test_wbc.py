@@ -103,3 +103,39 @@ def test_gripper_force_is_limited() -> None:
     cfg = GripperConfig()
     assert gripper_force(True, 0.05, 0.0, cfg) == pytest.approx(-cfg.squeeze_n)
     assert abs(gripper_force(False, 0.0, -5.0, cfg)) <= cfg.max_force_n
+
+
+def test_non_finite_command_is_rejected_and_the_last_good_one_kept() -> None:
+    from openheart.contracts import Command
+    from openheart.world import World
+    from robots.loaders import standing_configuration
+
+    world = World()
+    world.set_q_pinocchio(standing_configuration())
+    qp = WholeBodyQP()
+    qp.reset(world.robot_state())
+    good = Command.default()
+    bad = Command(
+        ee_pos_m=np.array([np.nan, 0.0, 0.3]), ee_quat_xyzw=good.ee_quat_xyzw, base_vel=np.zeros(3), gripper_close=False
+    )
+    zero_quat = Command(ee_pos_m=good.ee_pos_m, ee_quat_xyzw=np.zeros(4), base_vel=np.zeros(3), gripper_close=False)
+    for k in range(600):
+        cmd = bad if k % 3 == 0 else (zero_quat if k % 3 == 1 else good)
+        world.apply_joint_command(qp.step(world.robot_state(seq=k), cmd))
+        world.step()
+        assert qp.last_info.success
+    assert qp.rejected_commands == 400
+    assert abs(world.base_height_m() - standing_configuration()[2]) < 0.02
+
+
+def test_reset_forgets_the_previous_episode() -> None:
+    from openheart.world import World
+    from robots.loaders import standing_configuration
+
+    world = World()
+    world.set_q_pinocchio(standing_configuration())
+    qp = WholeBodyQP()
+    qp.reset(world.robot_state())
+    qp._ee_force_est[:] = 50.0
+    qp.reset(world.robot_state())
+    assert np.all(qp.ee_force_estimate_world_n == 0.0)

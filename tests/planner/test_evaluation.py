@@ -17,7 +17,7 @@ def test_short_ideal_episode(tmp_path: Path) -> None:
     planner = LearnedPlanner(build_model(cfg), cfg)
     res = run_episode(obj, planner, "ideal", seed=0, episode_s=0.5)
     assert 0.0 <= res.open_fraction <= 1.0
-    assert len(res.err_before) + len(res.err_during) == 25
+    assert len(res.err_entire) == 25 and len(res.err_before) <= 25
     out = summarize([res], "ideal", "test")
     for k in (
         "success_rate",

@@ -97,3 +97,70 @@ def test_missing_mesh_names_the_mesh(tmp_path: Path) -> None:
     ET.ElementTree(root).write(out)
     with pytest.raises(RobotDescriptionError, match=r"does_not_exist\.stl"):
         parse_go2_urdf(out)
+
+
+def test_manipulator_contacts_are_frictionless() -> None:
+    """A real contact between the gripper and an environment geom has zero friction."""
+    import mujoco
+
+    world = World()
+    world.set_q_pinocchio(standing_configuration_with_arm_low())
+    m, d = world.model, world.data
+    mujoco.mj_forward(m, d)
+    pads = [g for g in range(m.ngeom) if (m.geom(g).name or "").endswith("_pad")]
+    floor = m.geom("floor").id
+    found = 0
+    for i in range(d.ncon):
+        c = d.contact[i]
+        if {c.geom1, c.geom2} & set(pads) and floor in (c.geom1, c.geom2):
+            assert c.friction[0] <= 1e-5  # MuJoCo floors friction at mjMINMU = 1e-5
+            found += 1
+    assert found > 0, "the pose should put a finger pad on the floor"
+
+
+def standing_configuration_with_arm_low() -> np.ndarray:
+    """The stance lowered until the gripper's pinch point is 1 cm into the floor (a contact probe)."""
+    import pinocchio as pin
+
+    from robots.loaders import standing_configuration
+
+    model = pinocchio_model()
+    data = model.createData()
+    q = standing_configuration()
+    q[7 + spec.JOINT_NAMES.index("wrist_angle")] = 1.2
+    pin.framesForwardKinematics(model, data, q)
+    q[2] -= data.oMf[model.getFrameId(spec.EE_FRAME)].translation[2] + 0.01
+    return q
+
+
+def test_placo_forward_kinematics_agree_with_pinocchio() -> None:
+    from robots.checks import FK_FRAMES, random_configuration
+
+    model = pinocchio_model()
+    data = model.createData()
+    robot = placo_robot()
+    rng = np.random.default_rng(7)
+    for _ in range(100):
+        q = random_configuration(model, rng)
+        pin.framesForwardKinematics(model, data, q)
+        robot.state.q = q
+        robot.update_kinematics()
+        for frame in FK_FRAMES:
+            T = robot.get_T_world_frame(frame)
+            oMf = data.oMf[model.getFrameId(frame)]
+            assert np.linalg.norm(T[:3, 3] - oMf.translation) <= 1e-6
+            assert np.linalg.norm(pin.log3(T[:3, :3].T @ oMf.rotation)) <= 1e-6
+    assert robot.total_mass() == pytest.approx(pin.computeTotalMass(model), abs=1e-9)
+
+
+def test_malformed_number_names_the_file_and_field(tmp_path: Path) -> None:
+    src = go2_description_dir() / "urdf" / "go2.urdf"
+    root = ET.parse(src).getroot()
+    mass = root.find("link/inertial/mass")
+    assert mass is not None
+    mass.set("value", "abc")
+    (tmp_path / "urdf").mkdir()
+    out = tmp_path / "urdf" / "go2.urdf"
+    ET.ElementTree(root).write(out)
+    with pytest.raises(RobotDescriptionError, match=r"go2\.urdf: link base mass is not a number"):
+        parse_go2_urdf(out)
