@@ -223,11 +223,21 @@ class ObjectAnnotation:
 # -- reading ------------------------------------------------------------------------
 
 
+def _contains_non_number(v: Any) -> bool:
+    """Whether a nested list holds anything but ints and floats (JSON's numbers)."""
+    if isinstance(v, (list, tuple)):
+        return any(_contains_non_number(x) for x in v)
+    return isinstance(v, bool) or not isinstance(v, (int, float))
+
+
 def read_annotation_file(path: Path) -> dict[str, Any]:
     """The raw mapping in an annotation file (JSON, or YAML with PyYAML)."""
     if not path.is_file():
         raise ObjectFileError(f"{path}: annotation file not found")
-    text = path.read_text(encoding="utf-8")
+    try:
+        text = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError as e:
+        raise ObjectFileError(f"{path}: not a UTF-8 text file ({e.reason} at byte {e.start})") from e
     if path.suffix.lower() in (".yaml", ".yml"):
         try:
             import yaml
@@ -281,6 +291,8 @@ class _Fields:
         return v
 
     def array(self, v: Any, shape: tuple[int, ...], where: str) -> np.ndarray:
+        if _contains_non_number(v):
+            raise self.fail(where, f"must be numbers of shape {_shape(shape)} (not strings or booleans)")
         try:
             a = np.array(v, dtype=np.float64)
         except (TypeError, ValueError):

@@ -97,8 +97,9 @@ def test_state_round_trip_keeps_contacts_and_schedule_flags(rng: np.random.Gener
     h = peek_header(buf)
     assert h.flags == 0b1101 | STATE_PLANNER_TICK | STATE_PERCEPTION_FRESH
     _same(s, StateCodec.decode(buf))
-    q = struct.unpack_from("<27d", buf, 24)
-    assert q == tuple(s.q)
+    # The offsets of docs/wire-format.md.
+    for offset, field in ((24, s.q), (240, s.v), (448, s.tau), (600, s.imu_quat_xyzw), (632, s.gyro), (656, s.acc)):
+        assert struct.unpack_from(f"<{len(field)}d", buf, offset) == tuple(field)
 
 
 def test_joint_command_round_trip(rng: np.random.Generator) -> None:
@@ -116,6 +117,8 @@ def test_perception_round_trip_with_and_without_object(rng: np.random.Generator)
     buf = PerceptionCodec().encode(p)
     assert peek_header(buf).flags == 1
     _same(p, PerceptionCodec.decode(buf))
+    assert struct.unpack_from("<3d", buf, 216) == tuple(p.panel_corners_world[0])
+    assert struct.unpack_from("<7d", buf, 408) == (*p.base_pos_world, *p.base_quat_xyzw)
     empty = no_object_perception(_state(rng))
     buf = PerceptionCodec().encode(empty)
     assert peek_header(buf).flags == 0
@@ -126,7 +129,10 @@ def test_episode_and_summary_round_trip() -> None:
     m = EpisodeControl(
         EpisodeAction.RESET, 7, 2**63 + 5, "train_00_left_bar", 15.0, 0.002, Role.CLIENT, Clock.REALTIME, 0.0
     )
-    assert EpisodeControl.decode(m.encode()) == m
+    raw = m.encode()
+    assert EpisodeControl.decode(raw) == m
+    assert len(raw) == 52 + len("train_00_left_bar") and peek_header(raw).flags == EpisodeAction.RESET
+    assert struct.unpack_from("<QddBBH", raw, 24) == (2**63 + 5, 15.0, 0.002, Role.CLIENT, Clock.REALTIME, 17)
     buf = encode_summary(7, {"rtf": 3.0, "object": "x"})
     assert decode_summary(buf) == (7, {"rtf": 3.0, "object": "x"})
 

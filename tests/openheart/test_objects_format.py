@@ -213,3 +213,13 @@ def test_yaml_annotation_reads_like_json(tmp_path: Path) -> None:
     obj = load_object(tmp_path / "my_cabinet.xml")
     assert obj.annotation_path.suffix == ".yaml"
     np.testing.assert_allclose(obj.alpha_world, raw["alpha_world"])
+
+
+def test_non_utf8_annotation_is_a_clear_error(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    from openheart.errors import ObjectFileError
+    from openheart.objects_format import read_annotation_file
+
+    bad = tmp_path / "bad.json"
+    bad.write_bytes(b"\xff\xfe{not text")
+    with pytest.raises(ObjectFileError, match="UTF-8"):
+        read_annotation_file(bad)
