@@ -22,15 +22,20 @@ import torch
 from tqdm import tqdm
 
 from controllers.learned import (
+    RESIDUAL_RANGE,
     LearnedLowLevelConfig,
     ObservationBuilder,
     TorquePolicy,
     save_policy,
 )
 from openheart.contracts import DEFAULT_EE_POS_M, Command, JointCommand, LowLevelController
+from openheart.standing import JointPD, standing_targets
 from openheart.world import ACTUATED_IN_JOINTS, World
 from robots import spec
 from robots.loaders import standing_configuration
+
+_PD = JointPD.default()
+_PD_TARGET = standing_targets()
 
 log = logging.getLogger(__name__)
 
@@ -94,10 +99,18 @@ def _fallen(world: World) -> bool:
     return world.base_height_m() < 0.18 or up < 0.6
 
 
-def _applied(jc: JointCommand, world: World, limits: np.ndarray) -> np.ndarray:
+def _pd_torques(world: World) -> np.ndarray:
+    """The student's fixed joint PD to the nominal stance, actuator order [N m]."""
+    return _PD.torques(world, _PD_TARGET)
+
+
+def _residual_label(jc: JointCommand, world: World, limits: np.ndarray) -> np.ndarray:
+    """The expert's applied torques as a normalised residual over the student's PD."""
     q = world.data.qpos[world.idx.joint_qpos][ACTUATED_IN_JOINTS]
     qd = world.data.qvel[world.idx.joint_dof][ACTUATED_IN_JOINTS]
-    return np.clip(jc.torques(q, qd) / limits, -0.995, 0.995)
+    tau = np.clip(jc.torques(q, qd), -limits, limits)
+    bound = 0.995 * RESIDUAL_RANGE
+    return np.clip((tau - _pd_torques(world)) / limits, -bound, bound)
 
 
 def rollout(
@@ -122,14 +135,14 @@ def rollout(
     for k in range(int(seconds / expert.control_dt_s)):
         state = world.robot_state(seq=k)
         cmd = sampler(state.stamp_s)
-        label = _applied(expert.step(state, cmd), world, limits)
+        label = _residual_label(expert.step(state, cmd), world, limits)
         obs = builder(state, cmd)
         obs_l.append(obs)
         lab_l.append(label)
         ee_err.append(float(np.linalg.norm(obs[52:55])))
         use_expert = student is None or rng.random() < beta
         act = label if use_expert else student(obs)  # type: ignore[misc]
-        world.apply_torques(act * limits)
+        world.apply_torques(act * limits + _pd_torques(world))
         world.step(decim)
         if _fallen(world):
             fell = True

@@ -22,7 +22,11 @@ gripper close                1    0 / 1
 base height                  1    [m] (odometry)
 ==========================  ====  =======================================
 
-Action: (19,) torques normalised by each motor's limit, squashed with tanh.
+Action: (19,) a torque *residual* on top of a fixed joint PD to the nominal stance,
+normalised by each motor's limit: ``tau = limit * a + kp (q_nom - q) - kd qd``. The
+PD gives the student the structural stiffness a standing robot needs, so its
+imitation errors are corrected by feedback instead of integrating into a fall.
+``a = RESIDUAL_RANGE * tanh(net(obs))``.
 """
 
 from __future__ import annotations
@@ -39,10 +43,13 @@ from torch import nn
 
 from openheart.contracts import Command, JointCommand, RobotState
 from openheart.errors import CheckpointError
+from openheart.standing import JointPD, standing_targets
 from robots import spec
 from robots.loaders import pinocchio_model
 
 LOWLEVEL_OBS_DIM = 64
+#: The residual may reach this many times a motor's limit (the sum is clipped by the motor).
+RESIDUAL_RANGE = 2.0
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "learned_lowlevel.pt"
 
 
@@ -76,7 +83,7 @@ class TorquePolicy(nn.Module):
     def forward(self, obs: torch.Tensor) -> torch.Tensor:
         """(B, obs_dim) -> (B, act_dim) normalised torques in (-1, 1)."""
         x = (obs - self.obs_mean) / self.obs_std
-        return torch.tanh(self.net(x))
+        return RESIDUAL_RANGE * torch.tanh(self.net(x))
 
 
 class ObservationBuilder:
@@ -127,6 +134,8 @@ class LearnedLowLevel:
         self.policy, self.config = load_policy(path)
         self.obs = ObservationBuilder()
         self.limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
+        self.pd = JointPD.default()
+        self.pd_target = standing_targets()
 
     def reset(self, state: RobotState) -> None:
         del state
@@ -138,7 +147,14 @@ class LearnedLowLevel:
 
     def step(self, state: RobotState, command: Command) -> JointCommand:
         tau = self.act_normalised(state, command) * self.limits
-        return JointCommand(tau_ff=tau, stamp_s=state.stamp_s, seq=state.seq)
+        return JointCommand(
+            tau_ff=tau,
+            q_des=self.pd_target.copy(),
+            kp=self.pd.kp.copy(),
+            kd=self.pd.kd.copy(),
+            stamp_s=state.stamp_s,
+            seq=state.seq,
+        )
 
 
 def save_policy(path: Path, policy: TorquePolicy, cfg: LearnedLowLevelConfig, meta: dict[str, object]) -> None:

@@ -26,12 +26,13 @@ from __future__ import annotations
 
 import json
 import logging
+import math
 import struct
 import threading
 from collections import Counter
 from dataclasses import dataclass
 from enum import IntEnum
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -101,8 +102,7 @@ def message_size(kind: Kind) -> int:
     return HEADER_SIZE + 8 * _FIXED_F64[kind]
 
 
-@dataclass(frozen=True)
-class Header:
+class Header(NamedTuple):
     """The decoded header of any message."""
 
     version: int
@@ -128,26 +128,29 @@ def peek_header(buf: bytes) -> Header:
 
 
 def _check(buf: bytes, kind: Kind) -> Header:
-    h = peek_header(buf)
-    if h.version != SCHEMA_VERSION:
+    if len(buf) < HEADER_SIZE:
+        raise MessageError(f"message of {len(buf)} bytes is shorter than the {HEADER_SIZE}-byte header")
+    magic, version, got_kind, flags, plen, seq, stamp = HEADER.unpack_from(buf, 0)
+    if magic != MAGIC:
+        raise MessageError(f"bad magic {magic!r} (expected {MAGIC!r}): not an OpenHEART message")
+    if version != SCHEMA_VERSION:
         raise MessageError(
-            f"{kind.name}: schema version {h.version}, this build speaks {SCHEMA_VERSION}; "
+            f"{kind.name}: schema version {version}, this build speaks {SCHEMA_VERSION}; "
             "run the same OpenHEART version on every host"
         )
-    if h.kind != kind:
-        raise MessageError(f"expected a {kind.name} message, got kind {h.kind}")
-    if h.payload_len != len(buf) - HEADER_SIZE:
-        raise MessageError(
-            f"{kind.name}: header says {h.payload_len} payload bytes, message has {len(buf) - HEADER_SIZE}"
-        )
-    if kind in _FIXED_F64 and h.payload_len != 8 * _FIXED_F64[kind]:
-        raise MessageError(f"{kind.name}: payload of {h.payload_len} bytes, expected {8 * _FIXED_F64[kind]}")
+    if got_kind != kind:
+        raise MessageError(f"expected a {kind.name} message, got kind {got_kind}")
+    if plen != len(buf) - HEADER_SIZE:
+        raise MessageError(f"{kind.name}: header says {plen} payload bytes, message has {len(buf) - HEADER_SIZE}")
+    fixed = _FIXED_F64.get(kind)
+    if fixed is not None and plen != 8 * fixed:
+        raise MessageError(f"{kind.name}: payload of {plen} bytes, expected {8 * fixed}")
     allowed = _ALLOWED_FLAGS.get(kind)
-    if allowed is not None and h.flags & ~allowed:
-        raise MessageError(f"{kind.name}: undefined flag bits 0x{h.flags & ~allowed:04x} set")
-    if not np.isfinite(h.stamp_s):
+    if allowed is not None and flags & ~allowed:
+        raise MessageError(f"{kind.name}: undefined flag bits 0x{flags & ~allowed:04x} set")
+    if not math.isfinite(stamp):
         raise MessageError(f"{kind.name}: non-finite stamp")
-    return h
+    return Header(version, got_kind, flags, plen, seq, stamp)
 
 
 def _floats(buf: bytes, kind: Kind) -> np.ndarray:

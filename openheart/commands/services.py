@@ -96,6 +96,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument(
         "--attach", action="store_true", help="drive services that are already running instead of starting them"
     )
+    r.add_argument("--shutdown", action="store_true", help="with --attach: ask the services to exit afterwards")
     r.add_argument("--startup-timeout", type=float, default=120.0, help="longest wait for the services to come up [s]")
     r.add_argument("--json", action="store_true", help="print the summary as one JSON object")
     _add_common(r)
@@ -167,18 +168,13 @@ def _run(args: argparse.Namespace) -> int:
     if args.inprocess:
         summary = _run_inprocess(args)
     elif args.attach:
-        from openheart.services.launcher import attach
+        from openheart.services.launcher import attach, shutdown_all
         from openheart.transport import DEFAULT_ENDPOINT
 
-        summary = attach(
-            _settings(args, (), (DEFAULT_ENDPOINT,)),
-            args.robot,
-            args.object,
-            args.seed,
-            args.seconds,
-            args.clock,
-            args.startup_timeout,
-        )
+        settings = _settings(args, (), (DEFAULT_ENDPOINT,))
+        summary = attach(settings, args.robot, args.object, args.seed, args.seconds, args.clock, args.startup_timeout)
+        if args.shutdown:
+            shutdown_all(settings, args.robot)
     else:
         from openheart.services.launcher import RunRequest, StackConfig, run_stack
 

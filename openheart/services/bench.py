@@ -3,10 +3,11 @@
 * ``cmd_latency_us_*``: planner -> controller, one way: a sender process publishes a
   :class:`~openheart.contracts.Command` every 20 ms (the planner's real rate, not a flood)
   stamped with ``time.monotonic()`` just before the put; this process (the controller's
-  side: a session, an inbox, the codec) takes the difference once it has decoded it.
-  ``CLOCK_MONOTONIC`` is one clock for every process of a host.
-* ``state_latency_us_*``: simulator -> controller, the same at 500 Hz with a
-  :class:`~openheart.contracts.RobotState`.
+  side: a session, an inbox, the codec) takes the difference once it has decoded it, while
+  a second sender streams :class:`~openheart.contracts.RobotState` at 500 Hz into it, the
+  traffic a controller receives. ``CLOCK_MONOTONIC`` is one clock for every process of a host.
+* ``state_latency_us_*``: simulator -> controller, the 500 Hz states of the same run.
+* ``cmd_idle_latency_us_*``: the commands alone, into a process that idles between them.
 * ``lockstep_rtf``: the three services as processes (``openheart run``'s stack) in lockstep,
   robot standing under the low level; simulated seconds per wall second of the stepping
   loop. Two episodes with the same seed, whose final-state digests must agree.
@@ -75,49 +76,68 @@ def _send(kind: str, rate_hz: float, count: int, connect: str) -> None:
         bus.close()
 
 
-def measure_latency(kind: str, rate_hz: float, count: int, warmup: int = 20) -> dict[str, Any]:
-    """One-way latency [us] of ``kind`` messages from a sender process to this one."""
+def measure_latency(streams: dict[str, tuple[float, int]], warmup: int = 20) -> dict[str, Any]:
+    """One-way latency [us] of message streams from sender processes to this one.
+
+    Args:
+        streams: kind (``command`` / ``state``) -> (rate [Hz], count); each kind has its own
+            sender process, all run at once into one inbox, as the controller receives them.
+    """
     from openheart.services.launcher import free_ports
 
     port = free_ports(1)[0]
     endpoint = f"tcp/127.0.0.1:{port}"
     bus = ZenohBus(ZenohSettings(listen=(endpoint,), connect=()))
     inbox = Inbox()
-    bus.subscribe(_KEY.format(kind), inbox, 0)
-    decode = CommandCodec.decode if kind == "command" else StateCodec.decode
-    argv = [sys.executable, "-m", "openheart.services.bench", "send", kind, str(rate_hz), str(count), endpoint]
-    proc = subprocess.Popen(argv, stdin=subprocess.DEVNULL)
-    lat: list[float] = []
+    kinds = list(streams)
+    for tag, kind in enumerate(kinds):
+        bus.subscribe(_KEY.format(kind), inbox, tag)
+    decoders = [CommandCodec.decode if k == "command" else StateCodec.decode for k in kinds]
+    procs = [
+        subprocess.Popen(
+            [sys.executable, "-m", "openheart.services.bench", "send", k, str(rate), str(n), endpoint],
+            stdin=subprocess.DEVNULL,
+        )
+        for k, (rate, n) in streams.items()
+    ]
+    lat: list[list[float]] = [[] for _ in kinds]
+    want = [n for _, n in streams.values()]
     try:
-        deadline = time.monotonic() + 15.0 + count / rate_hz
-        while len(lat) < count and time.monotonic() < deadline:
+        deadline = time.monotonic() + 15.0 + max(n / rate for rate, n in streams.values())
+        while any(len(x) < n for x, n in zip(lat, want)) and time.monotonic() < deadline:
             item = inbox.get(timeout_s=0.5)
             if item is None:
-                if proc.poll() is not None:
+                if all(p.poll() is not None for p in procs):
                     break
                 continue
+            tag, payload = item
             try:
-                m = decode(item[1])
+                m = decoders[tag](payload)
             except MessageError:
                 continue
-            lat.append(time.monotonic() - m.stamp_s)
-        proc.wait(timeout=10)
+            lat[tag].append(time.monotonic() - m.stamp_s)
+        for p in procs:
+            p.wait(timeout=10)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
+        for p in procs:
+            if p.poll() is None:
+                p.kill()
+                p.wait()
         bus.close()
-    us = np.array(lat[warmup:]) * 1e6
-    if us.size == 0:
-        raise ConfigError(f"no {kind} messages arrived from the sender")
-    prefix = "cmd" if kind == "command" else "state"
-    return {
-        f"{prefix}_latency_us_p50": float(np.percentile(us, 50)),
-        f"{prefix}_latency_us_p99": float(np.percentile(us, 99)),
-        f"{prefix}_latency_us_max": float(us.max()),
-        f"{prefix}_samples": int(us.size),
-        f"{prefix}_rate_hz": rate_hz,
-    }
+    out: dict[str, Any] = {}
+    for kind, samples in zip(kinds, lat):
+        us = np.array(samples[warmup:]) * 1e6
+        if us.size == 0:
+            raise ConfigError(f"no {kind} messages arrived from the sender")
+        prefix = "cmd" if kind == "command" else "state"
+        out |= {
+            f"{prefix}_latency_us_p50": float(np.percentile(us, 50)),
+            f"{prefix}_latency_us_p99": float(np.percentile(us, 99)),
+            f"{prefix}_latency_us_max": float(us.max()),
+            f"{prefix}_samples": int(us.size),
+            f"{prefix}_rate_hz": streams[kind][0],
+        }
+    return out
 
 
 def measure_lockstep(low_level: str, seconds: float, seed: int) -> dict[str, Any]:
@@ -164,8 +184,12 @@ def run(args: argparse.Namespace) -> int:
     low_level = getattr(args, "low_level", None) or "qp"
     seconds = 2.0 if quick else 10.0
     out: dict[str, Any] = {"low_level": low_level, "seed": args.seed, "quick": quick}
-    out |= measure_latency("command", 50.0, 150 if quick else 1000)
-    out |= measure_latency("state", 500.0, 1000 if quick else 5000)
+    n_cmd = 150 if quick else 1000
+    # As the controller receives them: commands at 50 Hz while states stream in at 500 Hz.
+    out |= measure_latency({"command": (50.0, n_cmd), "state": (500.0, 10 * n_cmd)})
+    # Commands alone, into an otherwise idle process (every message wakes it up).
+    idle = measure_latency({"command": (50.0, n_cmd)})
+    out |= {k.replace("cmd_", "cmd_idle_"): v for k, v in idle.items()}
     out |= measure_lockstep(low_level, seconds, args.seed)
     out |= measure_inprocess(low_level, seconds, args.seed)
     out["lockstep_matches_inprocess"] = out["lockstep_digest"] == out["inprocess_digest"]

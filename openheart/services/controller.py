@@ -12,6 +12,7 @@ newest is answered (the skipped ones are counted).
 
 from __future__ import annotations
 
+import logging
 import time
 from collections.abc import Callable
 from dataclasses import replace
@@ -37,6 +38,8 @@ from openheart.services.runtime import ServiceBase, Stopped, Tag
 from openheart.services.summary import Timings
 from openheart.transport import Bus
 
+log = logging.getLogger(__name__)
+
 #: Joint damping of the fallback command sent when the low level returns non-finite values.
 SAFE_KD = 2.0  # [N m s/rad]
 
@@ -49,7 +52,7 @@ def damping_command(state: RobotState) -> JointCommand:
 
 
 def _finite(j: JointCommand) -> bool:
-    return bool(all(np.isfinite(a).all() for a in (j.tau_ff, j.q_des, j.qd_des, j.kp, j.kd)))
+    return bool(np.isfinite(np.concatenate((j.tau_ff, j.q_des, j.qd_des, j.kp, j.kd))).all())
 
 
 class ControllerNode:
@@ -68,6 +71,7 @@ class ControllerNode:
         self._used = False
         self.timings = Timings()
         self.nonfinite_outputs = 0
+        self.errors = 0
 
     @property
     def control_dt_s(self) -> float:
@@ -83,7 +87,13 @@ class ControllerNode:
     def step(self, state: RobotState, command: Command) -> JointCommand:
         """The joint command answering ``state`` (seq and stamp copied from it)."""
         t = time.perf_counter()
-        j = self.low_level.step(state, command)
+        try:
+            j = self.low_level.step(state, command)
+        except Exception:  # a failing solve must not take the motors down with it: damp instead
+            self.errors += 1
+            if self.errors <= 3:
+                log.exception("low level failed at step %d; sending a damping command", state.seq)
+            return damping_command(state)
         self.timings.add(time.perf_counter() - t)
         if not _finite(j):
             self.nonfinite_outputs += 1
@@ -98,6 +108,7 @@ class ControllerNode:
             "control_dt_s": self.control_dt_s,
             "compute": self.timings.to_dict(limit_s=self.control_dt_s),
             "nonfinite_outputs": self.nonfinite_outputs,
+            "errors": self.errors,
         }
 
 
@@ -179,6 +190,9 @@ class ControllerService(ServiceBase):
         if msg.action == EpisodeAction.SHUTDOWN:
             self.log.info("shutdown requested")
             return False
+        if msg.action == EpisodeAction.READY and msg.sender == Role.PLANNER and msg.episode == self.episode:
+            # The planner sent everything of the last episode before this READY: drop it.
+            self._early.clear()
         if msg.action == EpisodeAction.BEGIN and msg.sender == Role.SIM:
             self.episode = msg.episode
             self.clock = msg.clock

@@ -9,6 +9,7 @@ step, so its inputs are the ones it would get in one process.
 
 from __future__ import annotations
 
+import logging
 import time
 from typing import Any
 
@@ -32,6 +33,8 @@ from openheart.services.runtime import ServiceBase, Stopped, Tag
 from openheart.services.summary import Timings
 from openheart.transport import Bus
 
+log = logging.getLogger(__name__)
+
 
 class PlannerNode:
     """A planner with timing and a guard against non-finite commands.
@@ -44,6 +47,7 @@ class PlannerNode:
         self.planner = planner
         self.timings = Timings()
         self.nonfinite_outputs = 0
+        self.errors = 0
         self._last = Command.default()
 
     @property
@@ -57,7 +61,13 @@ class PlannerNode:
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         t = time.perf_counter()
-        c = self.planner.act(state, perception)
+        try:
+            c = self.planner.act(state, perception)
+        except Exception:  # hold the last command rather than leave the controller without one
+            self.errors += 1
+            if self.errors <= 3:
+                log.exception("planner failed at step %d; holding the last command", state.seq)
+            c = self._last
         self.timings.add(time.perf_counter() - t)
         if not c.is_finite():
             self.nonfinite_outputs += 1
@@ -72,6 +82,7 @@ class PlannerNode:
             "control_dt_s": self.control_dt_s,
             "compute": self.timings.to_dict(limit_s=self.control_dt_s),
             "nonfinite_outputs": self.nonfinite_outputs,
+            "errors": self.errors,
         }
 
 

@@ -78,7 +78,7 @@ class _Abort(OpenHeartError):
 
 
 class _Video:
-    """Frames of the episode, written as they are rendered."""
+    """Frames of the episode, written as they are rendered (a front-left view of robot and object)."""
 
     def __init__(self, node: SimNode, path: Path, fps: int) -> None:
         import imageio.v2 as iio2
@@ -90,15 +90,20 @@ class _Video:
         self._node = node
         self._every = max(1, round(1.0 / (fps * node.dt_s)))
         self._renderer = Renderer(node.world.model, 640, 480)
-        self._writer: Any = iio2.get_writer(path, fps=fps, codec="libx264", quality=7, macro_block_size=8)  # type: ignore[attr-defined]
+        real_fps = 1.0 / (self._every * node.dt_s)
+        self._writer: Any = iio2.get_writer(path, fps=real_fps, codec="libx264", quality=7, macro_block_size=8)  # type: ignore[attr-defined]
         self.frames = 0
 
     def maybe_frame(self, k_before: int, k_after: int) -> None:
         if k_after // self._every == k_before // self._every and k_before != 0:
             return
-        d = self._node.world.data
-        self._renderer.look_at(d.xpos[self._node.world.idx.base_body].copy(), distance=2.0)
-        self._writer.append_data(self._renderer.frame(d))
+        w = self._node.world
+        target = w.data.xpos[w.idx.base_body].copy()
+        if self._node.obj is not None:
+            target = 0.5 * (target + self._node.obj.handle_corners_world.mean(axis=0))
+        target[2] = 0.35
+        self._renderer.look_at(target, distance=2.0, azimuth=60.0, elevation=-15.0)
+        self._writer.append_data(self._renderer.frame(w.data))
         self.frames += 1
 
     def close(self) -> None:
@@ -182,7 +187,10 @@ class SimService(ServiceBase):
             self.node.reset(start_pose(self.cfg.start, self.node.obj is not None, req.seed))
             schedule = self._begin(req, clock)
             if self.cfg.video is not None:
-                video = _Video(self.node, self._video_path(req.episode), self.cfg.video_fps)
+                try:
+                    video = _Video(self.node, self._video_path(req.episode), self.cfg.video_fps)
+                except Exception as e:  # no renderer or encoder here: run the episode without a video
+                    self.log.error("no video: %s", e)
             n_steps = schedule.steps_for(req.duration_s) if req.duration_s > 0 else 2**62
             step = self._lockstep if clock == Clock.LOCKSTEP else self._realtime
             t0 = time.perf_counter()
@@ -244,8 +252,16 @@ class SimService(ServiceBase):
     def _begin(self, req: EpisodeControl, clock: Clock) -> Schedule:
         """BEGIN, then collect a READY from every required peer; the schedule they imply."""
         peers = set(self.cfg.peers)
-        if not self.peers.wait_for(peers, self.cfg.start_timeout_s):
-            raise _Abort(f"peers not up within {self.cfg.start_timeout_s} s: {sorted(peers - self.peers.alive())}")
+        deadline = time.monotonic() + self.cfg.start_timeout_s
+        while not self.peers.wait_for(peers, timeout_s=0.0):
+            if time.monotonic() > deadline:
+                raise _Abort(f"peers not up within {self.cfg.start_timeout_s} s: {sorted(peers - self.peers.alive())}")
+            item = self._next(min(deadline, time.monotonic() + 0.2), set())  # a signal still stops us
+            if item is not None and item[0] == Tag.EPISODE:
+                msg = self.decode_episode(item[1])
+                if msg is not None and msg.action == EpisodeAction.SHUTDOWN:
+                    self._shutdown = True
+                    raise _Abort("shutdown requested")
         self.log.info(
             "episode %d begins: %s, seed %d, %s, %.2f s",
             req.episode,

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
@@ -12,10 +13,10 @@ SUCCESS_FRACTION = 0.33
 
 
 class Timings:
-    """Durations of one repeated operation [s]; reports percentiles in microseconds."""
+    """Durations of one repeated operation [s] (the last ``keep``); percentiles in microseconds."""
 
-    def __init__(self) -> None:
-        self._s: list[float] = []
+    def __init__(self, keep: int = 200_000) -> None:
+        self._s: deque[float] = deque(maxlen=keep)
 
     def add(self, seconds: float) -> None:
         self._s.append(seconds)

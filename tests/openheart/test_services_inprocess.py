@@ -6,11 +6,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from openheart.contracts import Command
+from openheart.contracts import Command, JointCommand, RobotState
 from openheart.errors import ConfigError
 from openheart.lowlevel import make_low_level
 from openheart.messages import Clock
 from openheart.planners import make_planner
+from openheart.services.controller import ControllerNode
 from openheart.services.inprocess import Episode, PlannerStep, run_episode
 from openheart.services.local import LocalStack
 from openheart.services.schedule import Schedule
@@ -90,3 +91,33 @@ def test_service_loops_over_the_memory_bus_match_in_process() -> None:
     assert a["extra"]["controller"]["steps"] == 250 and a["rejected_messages"] == 0
     assert rt["aborted"] is None and rt["clock"] == "realtime" and rt["sim_s"] == pytest.approx(0.2)
     assert rt["wall_s"] >= 0.18  # on the wall clock
+
+
+class _Broken:
+    """A low level that fails every other step: raises, or returns NaN torques."""
+
+    name = "broken"
+    control_dt_s = 0.002
+
+    def __init__(self) -> None:
+        self.n = 0
+
+    def reset(self, state: RobotState) -> None:
+        del state
+
+    def step(self, state: RobotState, command: Command) -> JointCommand:
+        self.n += 1
+        if self.n % 2:
+            raise RuntimeError("solver failed")
+        return JointCommand(tau_ff=np.full(19, np.nan), stamp_s=state.stamp_s, seq=state.seq)
+
+
+def test_a_failing_low_level_yields_damping_commands_and_is_counted() -> None:
+    node = SimNode()
+    node.reset()
+    ctrl = ControllerNode(_Broken())
+    for _ in range(4):
+        j = ctrl.step(node.state(), Command.default())
+        assert np.all(np.isfinite(j.tau_ff)) and np.all(j.kd > 0) and j.seq == node.k
+        node.advance(j, 1)
+    assert ctrl.errors == 2 and ctrl.nonfinite_outputs == 2
