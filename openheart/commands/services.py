@@ -165,6 +165,8 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.video and args.out is None:
         raise ConfigError("--video needs --out DIR")
+    if args.video and (args.inprocess or args.attach):
+        raise ConfigError("--video is recorded by the simulator that `openheart run` starts; drop --inprocess/--attach")
     if args.inprocess:
         summary = _run_inprocess(args)
     elif args.attach:
