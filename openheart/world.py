@@ -148,6 +148,9 @@ class World:
         self.data = mujoco.MjData(self.model)
         self.idx = RobotIndex.of(self.model)
         self.effort_limit = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
+        self._s_quat = self._sensor_slice("imu_quat")
+        self._s_gyro = self._sensor_slice("imu_gyro")
+        self._s_acc = self._sensor_slice("imu_acc")
 
     @property
     def dt_s(self) -> float:
@@ -226,28 +229,23 @@ class World:
 
     def foot_contacts(self) -> np.ndarray:
         """Boolean (4,) in spec.FOOT_FRAMES order: foot sphere touching anything."""
-        out = np.zeros(4, dtype=bool)
-        geoms = self.idx.foot_geoms
-        for i in range(self.data.ncon):
-            c = self.data.contact[i]
-            for k in range(4):
-                if c.geom1 == geoms[k] or c.geom2 == geoms[k]:
-                    out[k] = True
-        return out
+        con = self.data.contact.geom  # (ncon, 2)
+        if len(con) == 0:
+            return np.zeros(4, dtype=bool)
+        return (self.idx.foot_geoms[:, None, None] == con[None, :, :]).any(axis=(1, 2))
 
     # -- contracts ------------------------------------------------------------------
     def robot_state(self, seq: int = 0) -> RobotState:
         """The robot's state as a low level receives it (ground-truth base pose)."""
-        sd = self.model.sensor_adr
-        quat = self.data.sensordata[sd[self._s_quat] : sd[self._s_quat] + 4]
+        sd = self.data.sensordata
         return RobotState(
             stamp_s=self.time_s,
             q=self.q_pinocchio(),
             v=self.v_pinocchio(),
             tau=self.data.actuator_force[self.idx.actuator].copy(),
-            imu_quat_xyzw=quat_wxyz_to_xyzw(quat),
-            gyro=self.data.sensordata[sd[self._s_gyro] : sd[self._s_gyro] + 3].copy(),
-            acc=self.data.sensordata[sd[self._s_acc] : sd[self._s_acc] + 3].copy(),
+            imu_quat_xyzw=quat_wxyz_to_xyzw(sd[self._s_quat]),
+            gyro=sd[self._s_gyro].copy(),
+            acc=sd[self._s_acc].copy(),
             foot_contact=self.foot_contacts(),
             seq=seq,
         )
@@ -258,17 +256,12 @@ class World:
         qd = self.data.qvel[self.idx.joint_dof][ACTUATED_IN_JOINTS]
         return self.apply_torques(cmd.torques(q, qd))
 
-    @property
-    def _s_quat(self) -> int:
-        return mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_quat")
-
-    @property
-    def _s_gyro(self) -> int:
-        return mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_gyro")
-
-    @property
-    def _s_acc(self) -> int:
-        return mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, "imu_acc")
+    def _sensor_slice(self, name: str) -> slice:
+        sid = mujoco.mj_name2id(self.model, mujoco.mjtObj.mjOBJ_SENSOR, name)
+        if sid < 0:
+            raise ConfigError(f"sensor {name!r} missing from the MuJoCo model")
+        adr, dim = int(self.model.sensor_adr[sid]), int(self.model.sensor_dim[sid])
+        return slice(adr, adr + dim)
 
 
 #: Position of each actuated joint within spec.JOINT_NAMES.
