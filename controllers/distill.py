@@ -49,7 +49,7 @@ class DistillConfig:
     episodes_per_iteration: int = 4
     episode_s: float = 6.0
     beta0: float = 1.0
-    beta_decay: float = 0.5
+    beta_decay: float = 0.75
     epochs: int = 40
     batch_size: int = 2048
     lr: float = 1e-3

@@ -49,7 +49,7 @@ from robots.loaders import pinocchio_model
 
 LOWLEVEL_OBS_DIM = 64
 #: The residual may reach this many times a motor's limit (the sum is clipped by the motor).
-RESIDUAL_RANGE = 2.0
+RESIDUAL_RANGE = 1.0
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "learned_lowlevel.pt"
 
 

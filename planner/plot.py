@@ -14,7 +14,18 @@ def load_metrics(run_dir: Path) -> list[dict[str, float]]:
     return [json.loads(r[1]) for r in rows]
 
 
-def plot(run_dir: Path, out: Path) -> None:
+def smooth(values: list[float], window: int) -> list[float]:
+    """Trailing moving average (per-iteration episode means are noisy: ~2 episodes end per iteration)."""
+    out, acc = [], []
+    for v in values:
+        acc.append(v)
+        if len(acc) > window:
+            acc.pop(0)
+        out.append(sum(acc) / len(acc))
+    return out
+
+
+def plot(run_dir: Path, out: Path, window: int = 25) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -31,8 +42,9 @@ def plot(run_dir: Path, out: Path) -> None:
         for k in keys:
             pts = [(r["iteration"], r[k]) for r in rows if k in r and r[k] == r[k]]
             if pts:
-                ax.plot(*zip(*pts), label=k.split("/")[1])
-        ax.set_title(title)
+                xs, ys = zip(*pts)
+                ax.plot(xs, smooth(list(ys), window), label=k.split("/")[1])
+        ax.set_title(f"{title} ({window}-iteration mean)")
         ax.set_xlabel("PPO iteration")
         ax.legend(fontsize=7)
         ax.grid(alpha=0.3)

@@ -20,6 +20,13 @@ from planner.observations import ObsLayout, action_to_command
 
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "planner.pt"
 
+#: Observation channels whose training variance is below this are held at their training mean
+#: at deployment (the idealised tracker's trunk never rolls, pitches or bobs; on the legged robot
+#: those channels would be far out of distribution).
+FROZEN_CHANNEL_VAR = 1e-6
+#: Base-velocity envelope the whole-body QP trots in (docs/controller.md): vx, vy [m/s], yaw rate [rad/s].
+QP_BASE_VEL_LIMIT = np.array([0.6, 0.4, 0.8])
+
 
 class LearnedPlanner:
     """PPO actor + SAFE + ArtIEst + history encoder, one command per 0.02 s.
@@ -31,8 +38,19 @@ class LearnedPlanner:
 
     control_dt_s = 0.02
 
-    def __init__(self, model: PlannerModel, cfg: TrainConfig, deterministic: bool = True) -> None:
+    def __init__(
+        self,
+        model: PlannerModel,
+        cfg: TrainConfig,
+        deterministic: bool = True,
+        base_vel_limit: np.ndarray | None = None,
+    ) -> None:
         self.model = model.eval()
+        self.base_vel_limit = base_vel_limit
+        var = model.normalizer.var.numpy()
+        count = float(model.normalizer.count)
+        self._frozen = (var < FROZEN_CHANNEL_VAR) if count > 0 else np.zeros_like(var, dtype=bool)
+        self._frozen_value = model.normalizer.mean.numpy().astype(np.float32)
         self.cfg = cfg
         self.deterministic = deterministic
         self.features = FeatureBuilder(cfg.env.safe)
@@ -43,7 +61,9 @@ class LearnedPlanner:
         self.last_gamma = 0.0
 
     @classmethod
-    def from_checkpoint(cls, path: Path | str = DEFAULT_CHECKPOINT, deterministic: bool = True) -> LearnedPlanner:
+    def from_checkpoint(
+        cls, path: Path | str = DEFAULT_CHECKPOINT, deterministic: bool = True, base_vel_limit: np.ndarray | None = None
+    ) -> LearnedPlanner:
         path = Path(path)
         if not path.is_file():
             raise CheckpointError(f"planner checkpoint not found: {path}; train one with `openheart train`")
@@ -54,7 +74,7 @@ class LearnedPlanner:
             model.load_state_dict(d["ppo"]["model"] if "ppo" in d else d["model"])
         except (KeyError, RuntimeError) as e:
             raise CheckpointError(f"{path}: does not match its config.json ({e})") from e
-        return cls(model, cfg, deterministic)
+        return cls(model, cfg, deterministic, base_vel_limit)
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         rng = np.random.default_rng(seed)
@@ -63,6 +83,7 @@ class LearnedPlanner:
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
+        obs = np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
         with torch.no_grad():
             action, art = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
         a = action[0].numpy().astype(float)
@@ -72,4 +93,15 @@ class LearnedPlanner:
         self.last_gamma = float(art.gamma[0, 0])
         self.features.record_action(a, state)
         self._seq += 1
-        return action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)
+        cmd = action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)
+        if self.base_vel_limit is not None:
+            lim = self.base_vel_limit
+            cmd = Command(
+                cmd.ee_pos_m,
+                cmd.ee_quat_xyzw,
+                np.clip(cmd.base_vel, -lim, lim),
+                cmd.gripper_close,
+                cmd.seq,
+                cmd.stamp_s,
+            )
+        return cmd

@@ -22,14 +22,16 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _eval(args: argparse.Namespace) -> int:
     from openheart.evaluation import EvalConfig, evaluate
-    from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+    from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
 
     ckpt = args.checkpoint or DEFAULT_CHECKPOINT
     LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
     cfg = EvalConfig(
         split=args.split, episodes=args.episodes, objects=args.objects, low_level=args.low_level, seed=args.seed
     )
-    out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt), progress=not args.json)
+    # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
+    limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
+    out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt, base_vel_limit=limit), progress=not args.json)
     out["checkpoint"] = str(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
