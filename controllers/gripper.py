@@ -27,6 +27,8 @@ class GripperConfig:
         kp_n_per_m: opening stiffness [N/m].
         kd_n_s_per_m: opening damping [N s/m] (on top of the compensated joint damping).
         open_m: open finger position [m].
+        close_speed_mps: closing speed limit [m/s]; kv_n_s_per_m: gain of the closing velocity loop [N s/m].
+        closed_m: closed stop [m]; fade_m: over this distance above it the squeeze fades to 50 % [m].
         max_force_n: motor force cap [N].
     """
 
@@ -34,6 +36,10 @@ class GripperConfig:
     kp_n_per_m: float = 1500.0
     kd_n_s_per_m: float = 20.0
     open_m: float = 0.057
+    closed_m: float = 0.021
+    fade_m: float = 0.004
+    close_speed_mps: float = 0.08
+    kv_n_s_per_m: float = 400.0
     max_force_n: float = _FINGER.effort_limit
 
 
@@ -46,7 +52,14 @@ def gripper_force(close: bool, q_m: float, qd_mps: float, config: GripperConfig)
         config: force law.
     """
     if close:
-        f = -config.squeeze_n
+        # Fade the squeeze near the closed stop: the fingers then rest on the stop with
+        # half the force instead of fighting the joint limit (and the finger coupling).
+        fade = min(1.0, max(0.5, (q_m - config.closed_m) / config.fade_m))
+        # A force-limited velocity loop: the fingers close at no more than close_speed_mps (a
+        # fast finger hitting a handle penetrates it and is thrown off), and squeeze with up to
+        # squeeze_n once blocked.
+        f = config.kv_n_s_per_m * (-config.close_speed_mps - qd_mps)
+        f = min(max(f, -config.squeeze_n * fade), config.squeeze_n)
     else:
         f = config.kp_n_per_m * (config.open_m - q_m) - config.kd_n_s_per_m * qd_mps
     return float(np.clip(f, -config.max_force_n, config.max_force_n))

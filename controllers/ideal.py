@@ -2,7 +2,8 @@
 
 The robot's trunk is a velocity-driven body sliding on the floor plane (x, y,
 yaw joints at a fixed height, no legs): it tracks the commanded base velocity
-through stiff velocity actuators with a force limit. The real ViperX 300 arm,
+through stiff velocity actuators, with the command range, acceleration and push
+force capped at what the legged robot under the whole-body QP can do. The real ViperX 300 arm,
 gripper and hook ride on it; its joints are servoed (position actuators at the
 real torque limits, gravity compensated) to the inverse kinematics (Pinocchio,
 damped least squares) of the commanded EE pose. Contacts between the gripper
@@ -48,6 +49,8 @@ _ARM_KP = {
 _ARM_KV = {"waist": 2.0, "shoulder": 3.0, "elbow": 3.0, "forearm_roll": 0.6, "wrist_angle": 0.6, "wrist_rotate": 0.3}
 _FINGER_KP = 800.0  # [N/m]
 _FINGER_OPEN_M, _FINGER_CLOSED_M = 0.057, 0.021
+#: Trunk velocity-actuator gains; the force limits set in the XML are overridden per tracker
+#: from :class:`IdealConfig` (``base_force_n``, ``base_torque_nm``).
 _BASE_KV_LIN, _BASE_FORCE_N = 3000.0, 250.0  # [N s/m], [N]
 _BASE_KV_YAW, _BASE_TORQUE_NM = 400.0, 80.0  # [N m s/rad], [N m]
 #: Trunk mass standing in for the removed legs [kg] (Go2 total 15 kg).
@@ -65,7 +68,14 @@ class IdealConfig:
         ee_noise_m: std of the per-step EE target noise [m].
         ee_offset_m: max constant EE tracking offset per axis [m].
         base_height_m: range of the trunk height [m].
-        base_vel_limit: (vx [m/s], vy [m/s], yaw rate [rad/s]) command limits.
+        base_vel_limit: (vx [m/s], vy [m/s], yaw rate [rad/s]) upper command limits (the
+            whole-body QP's benchmarked range).
+        base_vel_min: lower command limits, same units (the QP's range).
+        base_acc_limit: (x [m/s^2], y [m/s^2], yaw [rad/s^2]) rate limit on the velocity
+            command, roughly what the trotting legged robot reaches.
+        base_force_n: force limit of the trunk's x/y velocity actuators [N] (how hard the
+            legged robot can push, far below a rigid velocity-driven body).
+        base_torque_nm: torque limit of the trunk's yaw velocity actuator [N m].
         ik_iters: damped-least-squares iterations per control step.
     """
 
@@ -75,7 +85,11 @@ class IdealConfig:
     ee_noise_m: float = 0.003
     ee_offset_m: float = 0.01
     base_height_m: tuple[float, float] = (0.30, 0.34)
-    base_vel_limit: tuple[float, float, float] = (0.8, 0.5, 1.0)
+    base_vel_limit: tuple[float, float, float] = (0.6, 0.3, 0.8)
+    base_vel_min: tuple[float, float, float] = (-0.3, -0.3, -0.8)
+    base_acc_limit: tuple[float, float, float] = (1.0, 1.0, 2.0)
+    base_force_n: float = 60.0
+    base_torque_nm: float = 20.0
     ik_iters: int = 2
 
     def __post_init__(self) -> None:
@@ -297,6 +311,10 @@ class IdealTracker:
         self._arm_home = np.array([q0[n] for n in spec.ARM_JOINT_NAMES])
         self._params = _EpisodeParams()
         self._filtered = Command.default().as_vector()
+        self._base_cmd = np.zeros(3)
+        c = self.config
+        m.actuator_forcerange[self._base_act[:2]] = [-c.base_force_n, c.base_force_n]
+        m.actuator_forcerange[self._base_act[2]] = [-c.base_torque_nm, c.base_torque_nm]
         self._arm_target = self._arm_home.copy()
         self._rng = np.random.default_rng(0)
 
@@ -326,6 +344,7 @@ class IdealTracker:
         self.data.ctrl[self._arm_act] = self._arm_home
         self.data.ctrl[self._finger_act] = _FINGER_OPEN_M
         self._arm_target = self._arm_home.copy()
+        self._base_cmd = np.zeros(3)
         p, r = self.ik.fk(self._arm_home)
         self._filtered = np.concatenate([p, Rotation.from_matrix(r).as_quat(), np.zeros(3), [0.0]])
         mujoco.mj_forward(self.model, self.data)
@@ -349,8 +368,10 @@ class IdealTracker:
         self._arm_target = self.ik.solve(self._arm_target * 0.5 + q_arm * 0.5, p_t, r_t, c.ik_iters)
         self.data.ctrl[self._arm_act] = self._arm_target
         self.data.ctrl[self._finger_act] = _FINGER_CLOSED_M if f[10] > 0.5 else _FINGER_OPEN_M
-        vlim = np.array(c.base_vel_limit)
-        v = np.clip(f[7:10], -vlim, vlim)
+        v = np.clip(f[7:10], np.array(c.base_vel_min), np.array(c.base_vel_limit))
+        dv = np.array(c.base_acc_limit) * c.control_dt_s
+        v = self._base_cmd + np.clip(v - self._base_cmd, -dv, dv)
+        self._base_cmd = v
         yaw = float(self.data.qpos[self._base_qpos[2]])
         cy, sy = np.cos(yaw), np.sin(yaw)
         self.data.ctrl[self._base_act] = [cy * v[0] - sy * v[1], sy * v[0] + cy * v[1], v[2]]

@@ -116,6 +116,12 @@ class WbcConfig:
             [N / (m s)]: the estimate enters the QP as the external EE wrench.
         ee_force_max_n: bound on the estimated EE force [N].
         ee_force_decay_s: time constant with which the estimate decays while the gripper is open [s].
+        ee_force_leak_s: leak time constant of the estimate while the gripper is closed [s]: an
+            error that persists because the EE is blocked (pressing on a handle, not pulled by it)
+            cannot wind the estimate up to its bound.
+        ee_force_vertical: whether the estimate has a vertical component. Off by default: handle
+            forces while pulling are mostly horizontal, and a vertical estimate against a rigid
+            handle feeds back through the contact (the arm pushes down harder the more it is blocked).
         gait, gripper: sub-configurations.
     """
 
@@ -143,8 +149,10 @@ class WbcConfig:
     ee_max_lead_m: float = 0.08
     ee_max_lead_rad: float = 0.4
     ee_force_gain_n_per_m_s: float = 3000.0
-    ee_force_max_n: float = 60.0
+    ee_force_max_n: float = 45.0
     ee_force_decay_s: float = 0.2
+    ee_force_leak_s: float = 2.0
+    ee_force_vertical: bool = False
     gait: GaitConfig = field(default_factory=GaitConfig)
     gripper: GripperConfig = field(default_factory=GripperConfig)
 
@@ -399,8 +407,12 @@ class WholeBodyQP:
         # Handle force: the expected one plus an integral estimate while grasping.
         if command.gripper_close:
             err_w = q[:3] + p_rel_w - T_ee[:3, 3]
+            if not cfg.ee_force_vertical:
+                err_w[2] = 0.0
+                self._ee_force_est[2] = 0.0
+            leak = max(0.0, 1.0 - dt / cfg.ee_force_leak_s)
             self._ee_force_est = _limit_norm(
-                self._ee_force_est - cfg.ee_force_gain_n_per_m_s * err_w * dt, cfg.ee_force_max_n
+                leak * self._ee_force_est - cfg.ee_force_gain_n_per_m_s * err_w * dt, cfg.ee_force_max_n
             )
         else:
             self._ee_force_est *= max(0.0, 1.0 - dt / cfg.ee_force_decay_s)

@@ -37,6 +37,9 @@ class EnvConfig:
     start_box_m: side of the square start box [m].
     heading_range_rad: start heading half-range [rad].
     near_start_m: start distance at curriculum scale 0 [m].
+    terminate_on_object_collision: end the episode (no time-out bootstrap) when a robot part
+        other than the gripper (trunk, arm links) touches the object, so pushing the object
+        open with the body or the arm does not pay.
     safe: SAFE settings.
     ideal: idealised tracker settings.
     """
@@ -46,6 +49,7 @@ class EnvConfig:
     start_box_m: float = 2.0
     heading_range_rad: float = np.pi / 4
     near_start_m: float = 0.75
+    terminate_on_object_collision: bool = True
     safe: SafeConfig = field(default_factory=SafeConfig)
     ideal: IdealConfig = field(default_factory=IdealConfig)
 
@@ -86,12 +90,18 @@ class ObjectSim:
         self.left_geom = m.geom_bodyid == lf
         self.right_geom = m.geom_bodyid == rf
         self.gripper_geom = gripper
+        floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
+        self.object_geom = ~robot & (np.arange(m.ngeom) != floor)
+        self.object_collision = False
         self.handle_long_axis0 = cuboid_axes(obj.handle_corners_world)[0][:, 0]
 
     def contacts(self) -> tuple[bool, bool, bool, bool]:
-        """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision)."""
+        """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision).
+
+        Also sets :attr:`object_collision`: a non-gripper robot part touches the object.
+        """
         d = self.tracker.data
-        left = right = grip = coll = False
+        left = right = grip = coll = obj_coll = False
         for i in range(d.ncon):
             c = d.contact[i]
             g1, g2 = int(c.geom1), int(c.geom2)
@@ -102,6 +112,8 @@ class ObjectSim:
                     grip |= bool(self.gripper_geom[a])
                 if self.nongripper_geom[a] and not self.robot_geom[b]:
                     coll = True
+                    obj_coll |= bool(self.object_geom[b])
+        self.object_collision = obj_coll
         return left, right, grip, coll
 
 
@@ -217,20 +229,22 @@ class OpeningEnv:
         st.max_xi = max(st.max_xi, xi)
         st.steps = self.step_count
         time_out = self.step_count >= self.cfg.max_steps
+        terminated = self.cfg.terminate_on_object_collision and s.object_collision and not time_out
         info: dict[str, object] = {}
-        if time_out:
+        if time_out or terminated:
             info["episode"] = {
                 "success": float(st.max_xi >= SUCCESS_XI),
                 "open_fraction": st.max_xi,
                 "final_open_fraction": xi,
                 "object": obj.name,
                 "direction": obj.opening_direction,
+                "terminated": float(terminated),
                 **{f"rew_{k}": v for k, v in st.reward_terms.items()},
             }
             obs = self.reset()
         else:
             obs = self._observe_now(contacts)
-        return obs, reward, time_out, time_out, info
+        return obs, reward, time_out or terminated, time_out, info
 
 
 class BatchEnv:

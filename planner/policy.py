@@ -24,8 +24,9 @@ DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "planner.
 #: at deployment (the idealised tracker's trunk never rolls, pitches or bobs; on the legged robot
 #: those channels would be far out of distribution).
 FROZEN_CHANNEL_VAR = 1e-6
-#: Base-velocity envelope the whole-body QP trots in (docs/controller.md): vx, vy [m/s], yaw rate [rad/s].
-QP_BASE_VEL_LIMIT = np.array([0.6, 0.4, 0.8])
+#: Base-velocity range the whole-body QP was benchmarked on (lower row, upper row): vx, vy [m/s],
+#: yaw rate [rad/s]; the same range the idealised tracker trains in (``IdealConfig``).
+QP_BASE_VEL_LIMIT = np.array([[-0.3, -0.3, -0.8], [0.6, 0.3, 0.8]])
 
 
 class LearnedPlanner:
@@ -45,6 +46,7 @@ class LearnedPlanner:
         deterministic: bool = True,
         base_vel_limit: np.ndarray | None = None,
     ) -> None:
+        """``base_vel_limit``: (3,) symmetric bound or (2, 3) lower/upper rows; ``None``: no clip."""
         self.model = model.eval()
         self.base_vel_limit = base_vel_limit
         var = model.normalizer.var.numpy()
@@ -95,11 +97,12 @@ class LearnedPlanner:
         self._seq += 1
         cmd = action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)
         if self.base_vel_limit is not None:
-            lim = self.base_vel_limit
+            lim = np.asarray(self.base_vel_limit, dtype=float)
+            lo, hi = (lim[0], lim[1]) if lim.ndim == 2 else (-lim, lim)
             cmd = Command(
                 cmd.ee_pos_m,
                 cmd.ee_quat_xyzw,
-                np.clip(cmd.base_vel, -lim, lim),
+                np.clip(cmd.base_vel, lo, hi),
                 cmd.gripper_close,
                 cmd.seq,
                 cmd.stamp_s,

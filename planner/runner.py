@@ -40,7 +40,9 @@ def save_checkpoint(path: Path, alg: PPO, cfg: TrainConfig, iteration: int, extr
 class Runner:
     """Trains a :class:`PlannerModel` with :class:`PPO` on :class:`VecEnv`."""
 
-    def __init__(self, cfg: TrainConfig, log_dir: Path, resume: Path | None = None) -> None:
+    def __init__(
+        self, cfg: TrainConfig, log_dir: Path, resume: Path | None = None, init_from: Path | None = None
+    ) -> None:
         torch.manual_seed(cfg.seed)
         torch.set_num_threads(1)
         self.cfg, self.log_dir = cfg, log_dir
@@ -54,6 +56,8 @@ class Runner:
         self.success: deque[float] = deque(maxlen=cfg.curriculum.success_window)
         if resume is not None:
             self.load(resume)
+        elif init_from is not None:
+            self.init_from(init_from)
         save_config(cfg, log_dir / "config.json")
 
     def load(self, path: Path) -> None:
@@ -63,6 +67,18 @@ class Runner:
         self.alg.load_state_dict(d["ppo"])
         self.iteration = int(d["iteration"])
         self.wall_s = float(d["extra"].get("wall_s", 0.0))
+        self.success.extend(d["extra"].get("success_history", []))
+
+    def init_from(self, path: Path) -> None:
+        """Start from another run's weights (model, normaliser, optimisers, success history) with
+        this run's config, at iteration 0 (fine-tuning in a changed environment)."""
+        if not path.is_file():
+            raise CheckpointError(f"checkpoint not found: {path}")
+        d = torch.load(path, map_location="cpu", weights_only=False)
+        try:
+            self.alg.load_state_dict(d["ppo"])
+        except (KeyError, RuntimeError, ValueError) as e:
+            raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
         self.success.extend(d["extra"].get("success_history", []))
 
     def curriculum(self) -> tuple[float, float]:
@@ -137,6 +153,7 @@ class Runner:
                 if episodes:
                     scalars["train/episode_success"] = float(np.mean([e["success"] for e in episodes]))
                     scalars["train/open_fraction"] = float(np.mean([e["open_fraction"] for e in episodes]))
+                    scalars["train/terminated"] = float(np.mean([e.get("terminated", 0.0) for e in episodes]))
                     for k in episodes[0]:
                         if k.startswith("rew_"):
                             scalars[f"reward/{k[4:]}"] = float(np.mean([e[k] for e in episodes]))

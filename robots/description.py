@@ -265,12 +265,14 @@ def _arm_geoms(link: str) -> list[Geom]:
         return [Geom("box", (0.02, 0.05, 0.02), pos=(0.045, 0, 0), friction=zero, rgba=_ARM_RGBA)]
     if link in ("left_finger_link", "right_finger_link"):
         sgn = -1.0 if link == "left_finger_link" else 1.0
-        pad_y = sgn * (spec.FINGER_PAD_INSET_M - 0.003)
+        # Pads 12 mm thick (inner face at the inset): thin pads let a squeezed bar tunnel through.
+        pad_half_m = 0.006
+        pad_y = sgn * (spec.FINGER_PAD_INSET_M - pad_half_m)
         hook_y = sgn * (spec.FINGER_PAD_INSET_M + spec.HOOK_LENGTH_M / 2.0 - 0.0005)
         return [
             Geom(
                 "box",
-                (0.03, 0.003, 0.012),
+                (0.03, pad_half_m, 0.012),
                 pos=(0.03, pad_y, 0.0),
                 friction=zero,
                 name=f"{link}_pad",
@@ -446,9 +448,12 @@ def _mj_body(tree: RobotTree, parent_el: ET.Element, joint: Joint | None, link: 
         if g.friction is not None:
             ga["friction"] = f"{g.friction!r} 0.005 0.0001"
             if g.friction == 0.0:
-                # MuJoCo mixes equal-priority frictions with max(); a higher priority makes
-                # this geom's zero friction the one a contact uses (frictionless manipulator).
+                # Frictionless manipulator: condim 1 (normal force only) is MuJoCo's frictionless
+                # contact; a near-zero friction in a pyramidal cone is ill-conditioned instead
+                # (a squeezed handle can throw the robot). MuJoCo takes condim and friction by
+                # max() between equal priorities, so a higher priority makes these win.
                 ga["priority"] = "1"
+                ga["condim"] = "1"
         if g.kind == "sphere" and g.name in spec.FOOT_FRAMES:
             ga["condim"] = "3"
         ga["mass"] = "0"

@@ -18,6 +18,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--save-interval", type=int, default=25, help="iterations between checkpoints")
     p.add_argument("--max-wall-h", type=float, default=3.0, help="stop after this many hours")
     p.add_argument("--resume", type=Path, default=None, help="checkpoint to resume (its config is used)")
+    p.add_argument(
+        "--init-from",
+        type=Path,
+        default=None,
+        help="start from this checkpoint's weights with a new config, at iteration 0 (fine-tuning)",
+    )
     p.add_argument("--no-sampling", action="store_true", help='ablation "w/o sampling" (8 cuboid corners)')
     p.add_argument("--artiest", choices=("gated", "mono", "ext_only"), default="gated", help="ArtIEst variant")
     p.add_argument("--no-progress", action="store_true")
@@ -45,7 +51,13 @@ def _train(args: argparse.Namespace) -> int:
             env=env,
             max_iterations=args.iterations or base.max_iterations,
         )
-    runner = Runner(cfg, args.run_dir, resume=args.resume)
+    if args.resume is not None and args.init_from is not None:
+        raise SystemExit("--resume and --init-from are exclusive")
+    if args.init_from is not None:
+        # Same network as the source run; environment and training settings from this command.
+        src = load_config(args.init_from.parent / "config.json")
+        cfg = dataclasses.replace(cfg, model=src.model, env=dataclasses.replace(cfg.env, safe=src.env.safe))
+    runner = Runner(cfg, args.run_dir, resume=args.resume, init_from=args.init_from)
     todo = (args.iterations or cfg.max_iterations) - (runner.iteration if args.resume is None else 0)
     last = runner.learn(max(todo, 0), progress=not args.no_progress)
     print(

@@ -113,7 +113,7 @@ def test_manipulator_contacts_are_frictionless() -> None:
     for i in range(d.ncon):
         c = d.contact[i]
         if {c.geom1, c.geom2} & set(pads) and floor in (c.geom1, c.geom2):
-            assert c.friction[0] <= 1e-5  # MuJoCo floors friction at mjMINMU = 1e-5
+            assert c.dim == 1  # normal force only: a frictionless contact
             found += 1
     assert found > 0, "the pose should put a finger pad on the floor"
 
