@@ -37,3 +37,20 @@ def test_tracks_base_velocity_and_ee() -> None:
     s = tr.robot_state()
     p, _ = tr.ik.fk(s.joint_pos[12:18])
     np.testing.assert_allclose(p, [0.45, 0.05, 0.3], atol=0.02)
+
+
+def test_base_command_is_held_in_the_qp_range_and_rate_limited() -> None:
+    cfg = IdealConfig(lag_s=(0.02, 0.02), ee_noise_m=0.0, ee_offset_m=0.0)
+    tr = IdealTracker(None, cfg)
+    tr.reset(np.array([0.0, 0.0]), 0.0, np.random.default_rng(0))
+    cmd = Command(np.array([0.45, 0.0, 0.25]), np.array([0, 0, 0, 1.0]), np.array([2.0, -2.0, 3.0]), False)
+    tr.step(cmd)
+    v1 = tr.robot_state().v[[0, 1, 5]]
+    assert np.all(np.abs(v1) <= np.array(cfg.base_acc_limit) * cfg.control_dt_s + 1e-3)
+    for _ in range(150):  # 3 s
+        tr.step(cmd)
+    v = tr.robot_state().v[[0, 1, 5]]
+    np.testing.assert_allclose(v, [cfg.base_vel_limit[0], cfg.base_vel_min[1], cfg.base_vel_limit[2]], atol=0.03)
+    fr = tr.model.actuator_forcerange
+    assert np.max(np.abs(fr[tr._base_act[:2]])) == cfg.base_force_n
+    assert np.max(np.abs(fr[tr._base_act[2]])) == cfg.base_torque_nm

@@ -37,3 +37,19 @@ def test_two_iterations_and_reload(tmp_path: Path, monkeypatch) -> None:
     planner.reset(s, perc, seed=0)
     cmd = planner.act(s, perc)
     assert cmd.is_finite()
+
+
+def test_init_from_loads_weights_at_iteration_zero(tmp_path: Path, monkeypatch) -> None:
+    import torch
+
+    objs = procedural_objects("test", tmp_path / "objs")[:2]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    cfg = dataclasses.replace(TrainConfig(), num_workers=0, envs_per_worker=2, num_steps_per_env=4, save_interval=1)
+    src = Runner(cfg, tmp_path / "src")
+    src.learn(1, progress=False)
+    ft = Runner(dataclasses.replace(cfg, seed=1), tmp_path / "ft", init_from=tmp_path / "src" / "model_latest.pt")
+    assert ft.iteration == 0
+    for a, b in zip(src.model.state_dict().values(), ft.model.state_dict().values()):
+        assert torch.equal(a, b)
+    ft.learn(1, progress=False)
+    assert ft.iteration == 1 and (tmp_path / "ft" / "model_1.pt").is_file()
