@@ -21,7 +21,6 @@ Costs: a 50 Hz step is a few 5 ms physics substeps plus two IK iterations, about
 from __future__ import annotations
 
 import hashlib
-import tempfile
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
@@ -31,7 +30,8 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import Command, RobotState
-from openheart.errors import ConfigError, ObjectFileError
+from openheart.errors import ConfigError
+from openheart.world import compile_scene, object_include
 from robots import spec
 from robots.description import mjcf_path
 
@@ -179,21 +179,8 @@ def _robot_file() -> Path:
 
 def build_ideal_model(object_xml: Path | None, dt_s: float) -> mujoco.MjModel:
     """Compile the idealised robot with an optional object; a bad file raises ``ObjectFileError``."""
-    include = ""
-    if object_xml is not None:
-        if not Path(object_xml).is_file():
-            raise ObjectFileError(f"object model not found: {object_xml}")
-        include = f'<include file="{Path(object_xml).resolve()}"/>'
-    xml = _SCENE.format(robot=_robot_file(), object_include=include, dt=dt_s)
-    with tempfile.NamedTemporaryFile("w", suffix=".xml", dir=mjcf_path().parent, delete=False) as f:
-        f.write(xml)
-        scene = Path(f.name)
-    try:
-        return mujoco.MjModel.from_xml_path(str(scene))
-    except ValueError as e:
-        raise ObjectFileError(f"MuJoCo could not compile the ideal world ({object_xml}): {e}") from e
-    finally:
-        scene.unlink(missing_ok=True)
+    xml = _SCENE.format(robot=_robot_file(), object_include=object_include(object_xml), dt=dt_s)
+    return compile_scene(xml, f"the ideal world ({object_xml})")
 
 
 class ArmIK:

@@ -48,30 +48,42 @@ _SCENE = """<mujoco model="openheart_world">
 """
 
 
+def object_include(object_xml: Path | None) -> str:
+    """The ``<include>`` line for an object file ('' without one); a missing file is an error."""
+    if object_xml is None:
+        return ""
+    if not Path(object_xml).is_file():
+        raise ObjectFileError(f"object model not found: {object_xml}")
+    return f'<include file="{Path(object_xml).resolve()}"/>'
+
+
 def scene_xml(object_xml: Path | None = None, dt_s: float = PHYSICS_DT_S) -> str:
     """MJCF text of the world; ``object_xml`` is an articulated object's file."""
-    include = ""
-    if object_xml is not None:
-        if not Path(object_xml).is_file():
-            raise ObjectFileError(f"object model not found: {object_xml}")
-        include = f'<include file="{Path(object_xml).resolve()}"/>'
-    return _SCENE.format(robot=mjcf_path(), object_include=include, dt=dt_s)
+    return _SCENE.format(robot=mjcf_path(), object_include=object_include(object_xml), dt=dt_s)
 
 
-def build_model(object_xml: Path | None = None, dt_s: float = PHYSICS_DT_S) -> mujoco.MjModel:
-    """Compile the world; a bad object file raises ``ObjectFileError`` naming it."""
-    xml = scene_xml(object_xml, dt_s)
-    # Write the scene next to the cache so relative includes resolve from one place.
+def compile_scene(xml: str, what: str) -> mujoco.MjModel:
+    """Compile scene text written beside the robot cache (so includes resolve from one place).
+
+    Args:
+        xml: the scene's MJCF text.
+        what: how to name the scene in an error (e.g. "the world (cabinet.xml)").
+    """
     with tempfile.NamedTemporaryFile("w", suffix=".xml", dir=mjcf_path().parent, delete=False) as f:
         f.write(xml)
         scene_path = Path(f.name)
     try:
         return mujoco.MjModel.from_xml_path(str(scene_path))
     except ValueError as e:
-        where = f" ({object_xml})" if object_xml is not None else ""
-        raise ObjectFileError(f"MuJoCo could not compile the world{where}: {e}") from e
+        raise ObjectFileError(f"MuJoCo could not compile {what}: {e}") from e
     finally:
         scene_path.unlink(missing_ok=True)
+
+
+def build_model(object_xml: Path | None = None, dt_s: float = PHYSICS_DT_S) -> mujoco.MjModel:
+    """Compile the world; a bad object file raises ``ObjectFileError`` naming it."""
+    where = f" ({object_xml})" if object_xml is not None else ""
+    return compile_scene(scene_xml(object_xml, dt_s), f"the world{where}")
 
 
 @dataclass(frozen=True)
