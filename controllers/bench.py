@@ -251,3 +251,68 @@ def run(args: argparse.Namespace) -> int:
     text = json.dumps(out, indent=None if args.json else 2)
     print(text)
     return 0
+
+
+#: Velocity steps of ``openheart bench step-response``: (axis 0 vx / 1 vy / 2 yaw rate, from, to).
+VELOCITY_STEPS: tuple[tuple[int, float, float], ...] = (
+    (0, 0.0, 0.6),
+    (0, 0.6, -0.3),
+    (0, -0.3, 0.0),
+    (1, 0.0, 0.3),
+    (1, 0.3, -0.3),
+    (2, 0.0, 0.8),
+    (2, 0.8, -0.8),
+)
+_AXES = ("vx", "vy", "yaw")
+
+
+def step_response(cfg: WbcConfig, axis: int, v_from: float, v_to: float, hold_s: float = 2.0) -> dict[str, object]:
+    """Command ``v_from`` for ``hold_s``, then step to ``v_to``; how fast the trunk follows.
+
+    The measured heading-frame velocity is averaged over 0.1 s (a trot half-cycle is 0.15 s);
+    ``rise_s`` is the time from the step until that average has covered 90 % of the change,
+    ``acc`` the change divided by ``rise_s`` ([m/s^2] or [rad/s^2]).
+    """
+    loop = _new_loop(cfg)
+    state = loop.reset()
+    pos, quat = ee_pose_heading(state)
+    dt = loop.world.dt_s
+    window = max(1, round(0.1 / dt))
+    vel = np.zeros(3)
+    trace: list[float] = []
+    n = round(hold_s / dt)
+    for i in range(2 * n):
+        vel[:] = 0.0
+        vel[axis] = v_from if i < n else v_to
+        rec = loop.step(_command(pos, quat, vel.copy(), False))
+        trace.append(float(rec.base_vel_heading[axis]))
+    smooth = np.convolve(np.array(trace), np.ones(window) / window, mode="full")[: len(trace)]
+    after = smooth[n:] - v_from
+    change = v_to - v_from
+    reached = np.flatnonzero(after * np.sign(change) >= 0.9 * abs(change))
+    rise_s = float((reached[0] + 1) * dt) if reached.size else float("nan")
+    peak = float(np.max(after * np.sign(change)))
+    return {
+        "axis": _AXES[axis],
+        "from": v_from,
+        "to": v_to,
+        "rise_s": rise_s,
+        "acc": abs(change) / rise_s if reached.size else 0.0,
+        "overshoot": max(0.0, peak - abs(change)),
+        "fell": bool(loop.fell),
+    }
+
+
+def run_step_response(args: argparse.Namespace) -> int:
+    """Entry point of ``openheart bench step-response``; prints one JSON object to stdout."""
+    cfg = WbcConfig()
+    t0 = time.perf_counter()
+    steps = [step_response(cfg, a, f, t) for a, f, t in VELOCITY_STEPS]
+    out: dict[str, object] = {"steps": steps}
+    for name in _AXES:
+        accs = [float(s["acc"]) for s in steps if s["axis"] == name]  # type: ignore[arg-type]
+        out[f"{name}_acc_min"] = min(accs)
+    out["falls"] = sum(bool(s["fell"]) for s in steps)
+    out["wall_s"] = time.perf_counter() - t0
+    print(json.dumps(out, indent=None if args.json else 2))
+    return 0

@@ -20,10 +20,12 @@ Costs: a 50 Hz step is a few 5 ms physics substeps plus two IK iterations, about
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 from dataclasses import dataclass, field
 from functools import lru_cache
 from pathlib import Path
+from typing import Any
 
 import mujoco
 import numpy as np
@@ -57,6 +59,17 @@ _BASE_KV_YAW, _BASE_TORQUE_NM = 400.0, 80.0  # [N m s/rad], [N m]
 _TRUNK_MASS_KG = 15.0
 
 
+#: Trunk limits of the first planner checkpoints (a far stronger, faster trunk than the legged
+#: robot's), the loose end of the trunk-limit curriculum (:func:`blend_trunk_limits`).
+LOOSE_TRUNK_LIMITS = {
+    "base_vel_limit": (0.8, 0.5, 1.0),
+    "base_vel_min": (-0.8, -0.5, -1.0),
+    "base_acc_limit": (100.0, 100.0, 200.0),
+    "base_force_n": _BASE_FORCE_N,
+    "base_torque_nm": _BASE_TORQUE_NM,
+}
+
+
 @dataclass(frozen=True)
 class IdealConfig:
     """Idealised tracker settings; ranges are sampled uniformly per episode.
@@ -72,7 +85,9 @@ class IdealConfig:
             whole-body QP's benchmarked range).
         base_vel_min: lower command limits, same units (the QP's range).
         base_acc_limit: (x [m/s^2], y [m/s^2], yaw [rad/s^2]) rate limit on the velocity
-            command, roughly what the trotting legged robot reaches.
+            command, set from ``openheart bench step-response`` (the trotting legged robot
+            under the whole-body QP, 0.1 s-averaged velocity to 90 % of the step): vx 2.5-4.1
+            m/s^2, vy 1.3-2.4 m/s^2 (lower than the 3 used here), yaw rate 7.5-15 rad/s^2.
         base_force_n: force limit of the trunk's x/y velocity actuators [N] (how hard the
             legged robot can push, far below a rigid velocity-driven body).
         base_torque_nm: torque limit of the trunk's yaw velocity actuator [N m].
@@ -87,7 +102,7 @@ class IdealConfig:
     base_height_m: tuple[float, float] = (0.30, 0.34)
     base_vel_limit: tuple[float, float, float] = (0.6, 0.3, 0.8)
     base_vel_min: tuple[float, float, float] = (-0.3, -0.3, -0.8)
-    base_acc_limit: tuple[float, float, float] = (1.0, 1.0, 2.0)
+    base_acc_limit: tuple[float, float, float] = (3.0, 3.0, 6.0)
     base_force_n: float = 60.0
     base_torque_nm: float = 20.0
     ik_iters: int = 2
@@ -102,6 +117,18 @@ class IdealConfig:
     @property
     def substeps(self) -> int:
         return round(self.control_dt_s / self.physics_dt_s)
+
+
+def blend_trunk_limits(config: IdealConfig, blend: float) -> IdealConfig:
+    """``config`` with its trunk limits moved from :data:`LOOSE_TRUNK_LIMITS` (``blend`` 0) to
+    its own (``blend`` 1), linearly; the other settings unchanged."""
+    b = float(np.clip(blend, 0.0, 1.0))
+    out: dict[str, Any] = {}
+    for name, loose in LOOSE_TRUNK_LIMITS.items():
+        tight = getattr(config, name)
+        mixed = (1.0 - b) * np.asarray(loose, dtype=float) + b * np.asarray(tight, dtype=float)
+        out[name] = tuple(float(x) for x in mixed) if isinstance(tight, tuple) else float(mixed)
+    return dataclasses.replace(config, **out)
 
 
 def ideal_robot_xml() -> str:
@@ -299,15 +326,23 @@ class IdealTracker:
         self._params = _EpisodeParams()
         self._filtered = Command.default().as_vector()
         self._base_cmd = np.zeros(3)
-        c = self.config
-        m.actuator_forcerange[self._base_act[:2]] = [-c.base_force_n, c.base_force_n]
-        m.actuator_forcerange[self._base_act[2]] = [-c.base_torque_nm, c.base_torque_nm]
+        self.set_config(self.config)
         self._arm_target = self._arm_home.copy()
         self._rng = np.random.default_rng(0)
 
     @property
     def control_dt_s(self) -> float:
         return self.config.control_dt_s
+
+    def set_config(self, config: IdealConfig) -> None:
+        """Use ``config`` from the next step on (the trunk limits of a curriculum); the
+        timing must not change."""
+        if (config.physics_dt_s, config.control_dt_s) != (self.config.physics_dt_s, self.config.control_dt_s):
+            raise ConfigError("set_config cannot change physics_dt_s or control_dt_s")
+        self.config = config
+        m = self.model
+        m.actuator_forcerange[self._base_act[:2]] = [-config.base_force_n, config.base_force_n]
+        m.actuator_forcerange[self._base_act[2]] = [-config.base_torque_nm, config.base_torque_nm]
 
     @property
     def arm_target(self) -> np.ndarray:

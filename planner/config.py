@@ -27,12 +27,16 @@ class CurriculumConfig:
     success_gain: scale added per unit of average success rate.
     time_gain: scale added over the whole run (linear in iterations).
     success_window: finished episodes averaged for the success rate (and lambda_t).
+    trunk_ramp_fraction: fraction of the run over which the idealised trunk's limits tighten
+        from ``controllers.ideal.LOOSE_TRUNK_LIMITS`` to ``env.ideal``'s (0: tight from the
+        start), so a policy trained with a strong trunk can be fine-tuned toward the legged one.
     """
 
     start_scale_min: float = 0.25
     success_gain: float = 1.0
     time_gain: float = 0.9
     success_window: int = 200
+    trunk_ramp_fraction: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -14,8 +14,9 @@ from dataclasses import dataclass, field
 import mujoco
 import numpy as np
 
-from controllers.ideal import ArmIK, IdealConfig, IdealTracker
+from controllers.ideal import ArmIK, IdealConfig, IdealTracker, blend_trunk_limits
 from openheart.contracts import RobotState
+from openheart.errors import ConfigError
 from planner.articulated import REVOLUTE, Articulated, JointIndex, cuboid_axes, motion_of, xi_norm
 from planner.features import FeatureBuilder
 from planner.observations import action_to_command, command_vector
@@ -27,6 +28,9 @@ from robots import spec
 OPENING_MASK_XI = 0.03
 SUCCESS_XI = 0.33
 _GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
+#: Bodies of the trunk in the idealised tracker (the base and the arm's mount on it).
+_TRUNK_BODIES = ("base", "arm_base_link")
+COLLISION_TERMINATION = ("none", "trunk", "any")
 
 
 @dataclass(frozen=True)
@@ -37,9 +41,12 @@ class EnvConfig:
     start_box_m: side of the square start box [m].
     heading_range_rad: start heading half-range [rad].
     near_start_m: start distance at curriculum scale 0 [m].
-    terminate_on_object_collision: end the episode (no time-out bootstrap) when a robot part
-        other than the gripper (trunk, arm links) touches the object, so pushing the object
-        open with the body or the arm does not pay.
+    collision_termination: which robot parts end the episode (a termination: no time-out
+        bootstrap) when they touch the object: ``"trunk"`` (the base and the arm's base link:
+        the legged robot falls when its trunk is driven into furniture), ``"any"`` (any part
+        other than the gripper) or ``"none"`` (only Table III's -1 collision term).
+    collision_grace_s: how long such a contact must last without a break before the
+        episode ends [s] (a brush does not end it).
     safe: SAFE settings.
     ideal: idealised tracker settings.
     """
@@ -49,9 +56,18 @@ class EnvConfig:
     start_box_m: float = 2.0
     heading_range_rad: float = np.pi / 4
     near_start_m: float = 0.75
-    terminate_on_object_collision: bool = True
+    collision_termination: str = "trunk"
+    collision_grace_s: float = 0.2
     safe: SafeConfig = field(default_factory=SafeConfig)
     ideal: IdealConfig = field(default_factory=IdealConfig)
+
+    def __post_init__(self) -> None:
+        if self.collision_termination not in COLLISION_TERMINATION:
+            raise ConfigError(
+                f"collision_termination must be one of {COLLISION_TERMINATION}, got {self.collision_termination!r}"
+            )
+        if self.collision_grace_s < 0:
+            raise ConfigError(f"collision_grace_s must be >= 0, got {self.collision_grace_s}")
 
     @property
     def max_steps(self) -> int:
@@ -90,18 +106,22 @@ class ObjectSim:
         self.left_geom = m.geom_bodyid == lf
         self.right_geom = m.geom_bodyid == rf
         self.gripper_geom = gripper
+        trunk_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in _TRUNK_BODIES]
+        self.trunk_geom = np.isin(m.geom_bodyid, trunk_ids)
         floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
         self.object_geom = ~robot & (np.arange(m.ngeom) != floor)
         self.object_collision = False
+        self.trunk_collision = False
         self.handle_long_axis0 = cuboid_axes(obj.handle_corners_world)[0][:, 0]
 
     def contacts(self) -> tuple[bool, bool, bool, bool]:
         """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision).
 
-        Also sets :attr:`object_collision`: a non-gripper robot part touches the object.
+        Also sets :attr:`object_collision` (a non-gripper robot part touches the object) and
+        :attr:`trunk_collision` (the trunk touches the object).
         """
         d = self.tracker.data
-        left = right = grip = coll = obj_coll = False
+        left = right = grip = coll = obj_coll = trunk_coll = False
         for i in range(d.ncon):
             c = d.contact[i]
             g1, g2 = int(c.geom1), int(c.geom2)
@@ -113,7 +133,9 @@ class ObjectSim:
                 if self.nongripper_geom[a] and not self.robot_geom[b]:
                     coll = True
                     obj_coll |= bool(self.object_geom[b])
+                    trunk_coll |= bool(self.trunk_geom[a] and self.object_geom[b])
         self.object_collision = obj_coll
+        self.trunk_collision = trunk_coll
         return left, right, grip, coll
 
 
@@ -145,8 +167,10 @@ class OpeningEnv:
         self.table = reward_table()
         self.shaping = 0.0
         self.start_scale = 1.0
+        self.trunk_blend = 1.0
         self.sim: ObjectSim
         self.step_count = 0
+        self.contact_steps = 0
         self.stats = EpisodeStats()
         self._cmds = [np.zeros(10), np.zeros(10)]
         self._state: RobotState
@@ -159,11 +183,13 @@ class OpeningEnv:
     def reset(self, obj_index: int | None = None) -> np.ndarray:
         k = int(self.rng.integers(len(self.objects))) if obj_index is None else obj_index
         self.sim = self._sim_for(self.objects[k])
+        self.sim.tracker.set_config(blend_trunk_limits(self.cfg.ideal, self.trunk_blend))
         xy, yaw = sample_start(self.cfg, self.rng, self.start_scale)
         self.sim.tracker.reset(xy, yaw, self.rng)
         state = self.sim.tracker.robot_state()
         self.features.reset(state, self.sim.obj.handle_corners_world, self.sim.obj.panel_corners_world, self.rng)
         self.step_count = 0
+        self.contact_steps = 0
         self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
         c0 = command_vector(np.zeros(10))
         self._cmds = [c0, c0]
@@ -229,7 +255,7 @@ class OpeningEnv:
         st.max_xi = max(st.max_xi, xi)
         st.steps = self.step_count
         time_out = self.step_count >= self.cfg.max_steps
-        terminated = self.cfg.terminate_on_object_collision and s.object_collision and not time_out
+        terminated = self._collision_ended() and not time_out
         info: dict[str, object] = {}
         if time_out or terminated:
             info["episode"] = {
@@ -245,6 +271,14 @@ class OpeningEnv:
         else:
             obs = self._observe_now(contacts)
         return obs, reward, time_out or terminated, time_out, info
+
+    def _collision_ended(self) -> bool:
+        """Count consecutive terminating contacts; True once they last ``collision_grace_s``."""
+        mode = self.cfg.collision_termination
+        hit = {"none": False, "trunk": self.sim.trunk_collision, "any": self.sim.object_collision}[mode]
+        self.contact_steps = self.contact_steps + 1 if hit else 0
+        grace = max(1, round(self.cfg.collision_grace_s / self.cfg.ideal.control_dt_s))
+        return self.contact_steps >= grace
 
 
 class BatchEnv:
@@ -262,9 +296,10 @@ class BatchEnv:
             out.append(e.reset())
         return np.stack(out)
 
-    def set_curriculum(self, shaping: float, start_scale: float) -> None:
+    def set_curriculum(self, shaping: float, start_scale: float, trunk_blend: float = 1.0) -> None:
+        """lambda_t, the start-box scale and the trunk-limit blend (applied from each env's next episode)."""
         for e in self.envs:
-            e.shaping, e.start_scale = shaping, start_scale
+            e.shaping, e.start_scale, e.trunk_blend = shaping, start_scale, trunk_blend
 
     def desync(self) -> None:
         """Start each env at a random point of its first episode (spread the resets)."""

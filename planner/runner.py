@@ -71,22 +71,31 @@ class Runner:
 
     def init_from(self, path: Path) -> None:
         """Start from another run's weights (model, normaliser, optimisers, success history) with
-        this run's config, at iteration 0 (fine-tuning in a changed environment)."""
+        this run's config, at iteration 0 (fine-tuning in a changed environment).
+
+        An exported checkpoint (``planner.export``: weights only) starts fresh optimisers and
+        an empty success history.
+        """
         if not path.is_file():
             raise CheckpointError(f"checkpoint not found: {path}")
         d = torch.load(path, map_location="cpu", weights_only=False)
         try:
-            self.alg.load_state_dict(d["ppo"])
+            if "ppo" in d:
+                self.alg.load_state_dict(d["ppo"])
+            else:
+                self.model.load_state_dict(d["model"])
         except (KeyError, RuntimeError, ValueError) as e:
             raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
-        self.success.extend(d["extra"].get("success_history", []))
+        self.success.extend(d.get("extra", {}).get("success_history", []))
 
-    def curriculum(self) -> tuple[float, float]:
+    def curriculum(self) -> tuple[float, float, float]:
+        """(lambda_t = success rate, start-box scale, trunk-limit blend)."""
         c = self.cfg.curriculum
         sr = float(np.mean(self.success)) if self.success else 0.0
         progress = self.iteration / max(self.cfg.max_iterations, 1)
         scale = float(np.clip(c.start_scale_min + c.success_gain * sr + c.time_gain * progress, c.start_scale_min, 1.0))
-        return sr, scale
+        blend = 1.0 if c.trunk_ramp_fraction <= 0 else float(min(1.0, progress / c.trunk_ramp_fraction))
+        return sr, scale, blend
 
     def learn(self, iterations: int, progress: bool = True) -> dict[str, float]:
         from torch.utils.tensorboard import SummaryWriter
@@ -110,8 +119,8 @@ class Runner:
                 if self.wall_s >= cfg.max_wall_s:
                     break
                 t0 = time.time()
-                sr, scale = self.curriculum()
-                self.env.set_curriculum(sr, scale)
+                sr, scale, blend = self.curriculum()
+                self.env.set_curriculum(sr, scale, blend)
                 episodes: list[dict] = []
                 err_before, err_during = [], []
                 for _ in range(cfg.num_steps_per_env):
@@ -142,6 +151,7 @@ class Runner:
                         "perf/update_s": dt - t_collect,
                         "curriculum/lambda": sr,
                         "curriculum/start_scale": scale,
+                        "curriculum/trunk_blend": blend,
                         "train/success_rate": sr,
                         "artiest/err_before_rad": float(eb.mean()) if eb.numel() else float("nan"),
                         "artiest/err_during_rad": float(ed.mean()) if ed.numel() else float("nan"),
@@ -165,7 +175,9 @@ class Runner:
                 self._append_csv(csv_path, scalars)
                 last = scalars
                 bar.update(1)
-                bar.set_postfix(sr=f"{sr:.2f}", scale=f"{scale:.2f}", sps=f"{scalars['perf/steps_per_s']:.0f}")
+                bar.set_postfix(
+                    sr=f"{sr:.2f}", scale=f"{scale:.2f}", trunk=f"{blend:.2f}", sps=f"{scalars['perf/steps_per_s']:.0f}"
+                )
                 if self.iteration % cfg.save_interval == 0:
                     self.save()
         finally:

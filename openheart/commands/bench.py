@@ -1,4 +1,4 @@
-"""``openheart bench controller|transport``: benchmarks that print one JSON object.
+"""``openheart bench controller|step-response|transport``: benchmarks that print one JSON object.
 
 Each benchmark's code lives beside what it measures; this module only wires
 the CLI (``controllers.bench`` and ``openheart.services.bench``).
@@ -20,6 +20,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     c.add_argument("--seed", type=int, default=0)
     c.set_defaults(handler=_controller)
 
+    s = bsub.add_parser("step-response", help="whole-body QP: how fast the trunk follows base-velocity steps")
+    s.add_argument("--json", action="store_true", help="print one JSON object only")
+    s.set_defaults(handler=_step_response)
+
     t = bsub.add_parser("transport", help="Zenoh latency and lockstep real-time factor")
     t.add_argument("--json", action="store_true", help="print one JSON object only")
     t.add_argument("--quick", action="store_true", help="short run")
@@ -31,6 +35,12 @@ def _controller(args: argparse.Namespace) -> int:
     from controllers.bench import run
 
     return run(args)
+
+
+def _step_response(args: argparse.Namespace) -> int:
+    from controllers.bench import run_step_response
+
+    return run_step_response(args)
 
 
 def _transport(args: argparse.Namespace) -> int:

@@ -13,6 +13,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episodes", type=int, default=10, help="episodes per object")
     p.add_argument("--objects", type=int, default=None, help="evaluate a random subset of N objects")
     p.add_argument("--low-level", choices=("qp", "ideal"), default="qp", help="qp: full legged stack")
+    p.add_argument(
+        "--planner",
+        choices=("learned", "scripted"),
+        default="learned",
+        help="learned: the PPO planner; scripted: approach, grasp and pull straight back (a baseline)",
+    )
     p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -24,15 +30,24 @@ def _eval(args: argparse.Namespace) -> int:
     from openheart.evaluation import EvalConfig, evaluate
     from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
 
-    ckpt = args.checkpoint or DEFAULT_CHECKPOINT
-    LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
     cfg = EvalConfig(
         split=args.split, episodes=args.episodes, objects=args.objects, low_level=args.low_level, seed=args.seed
     )
-    # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
-    limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
-    out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt, base_vel_limit=limit), progress=not args.json)
-    out["checkpoint"] = str(ckpt)
+    if args.planner == "scripted":
+        if args.checkpoint is not None:
+            raise SystemExit("--checkpoint applies to --planner learned only")
+        from planner.scripted import ScriptedPlanner
+
+        out = evaluate(cfg, lambda: ScriptedPlanner("handle"), progress=not args.json)
+        out["planner"] = "scripted"
+    else:
+        ckpt = args.checkpoint or DEFAULT_CHECKPOINT
+        LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
+        # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
+        limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
+        out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt, base_vel_limit=limit), progress=not args.json)
+        out["planner"] = "learned"
+        out["checkpoint"] = str(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -26,6 +26,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--no-sampling", action="store_true", help='ablation "w/o sampling" (8 cuboid corners)')
     p.add_argument("--artiest", choices=("gated", "mono", "ext_only"), default="gated", help="ArtIEst variant")
+    p.add_argument(
+        "--collision-termination",
+        choices=("trunk", "any", "none"),
+        default="trunk",
+        help="robot parts whose sustained contact with the object ends the episode",
+    )
+    p.add_argument(
+        "--collision-grace-s", type=float, default=0.2, help="contact time before a collision ends the episode [s]"
+    )
+    p.add_argument(
+        "--trunk-ramp-fraction",
+        type=float,
+        default=0.0,
+        help="tighten the idealised trunk's limits from loose to the legged robot's over this fraction of the run",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -38,7 +53,12 @@ def _train(args: argparse.Namespace) -> int:
         cfg = load_config(args.resume.parent / "config.json")
     else:
         base = TrainConfig()
-        env = dataclasses.replace(base.env, safe=dataclasses.replace(base.env.safe, sampling=not args.no_sampling))
+        env = dataclasses.replace(
+            base.env,
+            safe=dataclasses.replace(base.env.safe, sampling=not args.no_sampling),
+            collision_termination=args.collision_termination,
+            collision_grace_s=args.collision_grace_s,
+        )
         cfg = dataclasses.replace(
             base,
             seed=args.seed,
@@ -50,6 +70,7 @@ def _train(args: argparse.Namespace) -> int:
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,
             max_iterations=args.iterations or base.max_iterations,
+            curriculum=dataclasses.replace(base.curriculum, trunk_ramp_fraction=args.trunk_ramp_fraction),
         )
     if args.resume is not None and args.init_from is not None:
         raise SystemExit("--resume and --init-from are exclusive")

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from controllers.ideal import ArmIK, IdealConfig, IdealTracker
+from controllers.ideal import LOOSE_TRUNK_LIMITS, ArmIK, IdealConfig, IdealTracker, blend_trunk_limits
 from openheart.contracts import Command
 from openheart.errors import ConfigError
 
@@ -54,3 +54,20 @@ def test_base_command_is_held_in_the_qp_range_and_rate_limited() -> None:
     fr = tr.model.actuator_forcerange
     assert np.max(np.abs(fr[tr._base_act[:2]])) == cfg.base_force_n
     assert np.max(np.abs(fr[tr._base_act[2]])) == cfg.base_torque_nm
+
+
+def test_trunk_limit_curriculum_blends_and_applies() -> None:
+    cfg = IdealConfig()
+    loose = blend_trunk_limits(cfg, 0.0)
+    assert loose.base_force_n == LOOSE_TRUNK_LIMITS["base_force_n"]
+    assert loose.base_vel_min == LOOSE_TRUNK_LIMITS["base_vel_min"]
+    assert blend_trunk_limits(cfg, 1.0) == cfg
+    half = blend_trunk_limits(cfg, 0.5)
+    assert half.base_force_n == pytest.approx(0.5 * (cfg.base_force_n + LOOSE_TRUNK_LIMITS["base_force_n"]))
+    assert half.base_vel_limit[1] == pytest.approx(0.5 * (cfg.base_vel_limit[1] + 0.5))
+    assert half.lag_s == cfg.lag_s  # only the trunk limits move
+    tr = IdealTracker(None, cfg)
+    tr.set_config(loose)
+    assert np.max(np.abs(tr.model.actuator_forcerange[tr._base_act[:2]])) == loose.base_force_n
+    with pytest.raises(ConfigError, match="control_dt_s"):
+        tr.set_config(IdealConfig(control_dt_s=0.04))

@@ -139,3 +139,12 @@ def test_reset_forgets_the_previous_episode() -> None:
     qp._ee_force_est[:] = 50.0
     qp.reset(world.robot_state())
     assert np.all(qp.ee_force_estimate_world_n == 0.0)
+
+
+def test_trunk_follows_a_forward_velocity_step_quickly() -> None:
+    from controllers.bench import step_response
+
+    r = step_response(WbcConfig(), 0, 0.0, 0.6, hold_s=1.0)
+    assert not r["fell"]
+    assert r["rise_s"] < 0.4  # measured 0.15 s; the idealised tracker's 3 m/s^2 assumes this
+    assert r["acc"] > 1.5

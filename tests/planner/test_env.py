@@ -1,4 +1,4 @@
-"""The training environment ends an episode when the trunk or arm (not the gripper) touches the object."""
+"""The training environment ends an episode when the trunk keeps touching the object."""
 
 from __future__ import annotations
 
@@ -6,7 +6,9 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
 
+from openheart.errors import ConfigError
 from planner.articulated import procedural_objects
 from planner.env import EnvConfig, OpeningEnv
 
@@ -33,7 +35,18 @@ def test_trunk_collision_terminates(tmp_path: Path) -> None:
     assert done and not time_out
     assert info["episode"]["terminated"] == 1.0
 
-    env = OpeningEnv([obj], dataclasses.replace(cfg, terminate_on_object_collision=False), seed=0)
-    env.reset()
-    done, _, _ = _drive_into_object(env, 400)
-    assert not done
+    for quiet in (
+        dataclasses.replace(cfg, collision_termination="none"),
+        dataclasses.replace(cfg, collision_grace_s=60.0),
+    ):
+        env = OpeningEnv([obj], quiet, seed=0)
+        env.reset()
+        done, _, _ = _drive_into_object(env, 400)
+        assert not done
+
+
+def test_collision_termination_config_is_checked() -> None:
+    with pytest.raises(ConfigError, match="collision_termination"):
+        EnvConfig(collision_termination="arm")
+    with pytest.raises(ConfigError, match="collision_grace_s"):
+        EnvConfig(collision_grace_s=-1.0)

@@ -30,3 +30,17 @@ def test_short_ideal_episode(tmp_path: Path) -> None:
     ):
         assert k in out
     assert out["episodes"] == 1 and out["low_level"] == "ideal"
+
+
+def test_eval_cli_scripted_baseline(capsys) -> None:
+    import json
+
+    from openheart.cli import main
+
+    rc = main(["eval", "--planner", "scripted", "--low-level", "ideal", "--split", "train", "--objects", "1",
+               "--episodes", "1", "--json"])  # fmt: skip
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["planner"] == "scripted" and out["episodes"] == 1 and out["low_level"] == "ideal"
+    assert out["artiest_err_entire_rad"] is None  # the scripted planner estimates nothing
+    assert 0.0 <= out["success_rate"] <= 1.0
