@@ -40,6 +40,9 @@ class EvalConfig:
     low_level: str = "qp"
     seed: int = 0
     episode_s: float = EPISODE_S
+    #: ``low_level="ideal"`` only: 1 = the legged robot's trunk limits (``IdealConfig``), 0 = the
+    #: loose ones of the first planner checkpoints (``controllers.ideal.LOOSE_TRUNK_LIMITS``).
+    trunk_blend: float = 1.0
 
 
 @dataclass
@@ -99,8 +102,11 @@ def _estimate(planner: Planner) -> np.ndarray | None:
     return None if est is None else np.asarray(est)
 
 
-def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s: float = EPISODE_S) -> EpisodeResult:
-    """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`)."""
+def run_episode(
+    obj: Any, planner: Planner, low_level: str, seed: int, episode_s: float = EPISODE_S, trunk_blend: float = 1.0
+) -> EpisodeResult:
+    """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
+    ``trunk_blend``: the idealised trunk's limits (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
     from planner.articulated import JointIndex, alpha_now, xi_norm
     from planner.env import EnvConfig, sample_start
 
@@ -110,9 +116,9 @@ def run_episode(obj: Any, planner: Planner, low_level: str, seed: int, episode_s
     res = EpisodeResult(object=obj.name, success=False, open_fraction=0.0)
     n_steps = round(episode_s / planner.control_dt_s)
     if low_level == "ideal":
-        from controllers.ideal import IdealTracker
+        from controllers.ideal import IdealConfig, IdealTracker, blend_trunk_limits
 
-        tr = IdealTracker(obj.xml_path)
+        tr = IdealTracker(obj.xml_path, blend_trunk_limits(IdealConfig(), trunk_blend))
         tr.reset(xy, yaw, rng)
         model, data = tr.model, tr.data
         get_state = tr.robot_state
@@ -209,7 +215,8 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False) -> dict
     planner = make_planner()
     for i, obj in enumerate(objs):
         for e in range(cfg.episodes):
-            results.append(run_episode(obj, planner, cfg.low_level, cfg.seed * 100003 + i * 101 + e, cfg.episode_s))
+            seed = cfg.seed * 100003 + i * 101 + e
+            results.append(run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend))
             bar.update(1)
     bar.close()
     out = summarize(results, cfg.low_level, cfg.split)

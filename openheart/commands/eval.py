@@ -20,6 +20,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="learned: the PPO planner; scripted: approach, grasp and pull straight back (a baseline)",
     )
     p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
+    p.add_argument(
+        "--trunk-limits",
+        choices=("legged", "loose"),
+        default="legged",
+        help="--low-level ideal only: the legged robot's trunk limits, or the loose ones of the first checkpoints",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--json", action="store_true", help="print one JSON object only")
     p.add_argument("--out", type=Path, default=None, help="also write the JSON here")
@@ -30,8 +36,15 @@ def _eval(args: argparse.Namespace) -> int:
     from openheart.evaluation import EvalConfig, evaluate
     from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
 
+    if args.trunk_limits == "loose" and args.low_level != "ideal":
+        raise SystemExit("--trunk-limits loose applies to --low-level ideal only")
     cfg = EvalConfig(
-        split=args.split, episodes=args.episodes, objects=args.objects, low_level=args.low_level, seed=args.seed
+        split=args.split,
+        episodes=args.episodes,
+        objects=args.objects,
+        low_level=args.low_level,
+        seed=args.seed,
+        trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
     )
     if args.planner == "scripted":
         if args.checkpoint is not None:

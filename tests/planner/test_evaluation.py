@@ -44,3 +44,12 @@ def test_eval_cli_scripted_baseline(capsys) -> None:
     assert out["planner"] == "scripted" and out["episodes"] == 1 and out["low_level"] == "ideal"
     assert out["artiest_err_entire_rad"] is None  # the scripted planner estimates nothing
     assert 0.0 <= out["success_rate"] <= 1.0
+
+
+def test_eval_cli_rejects_loose_trunk_on_the_legged_robot() -> None:
+    import pytest
+
+    from openheart.cli import main
+
+    with pytest.raises(SystemExit, match="--low-level ideal only"):
+        main(["eval", "--planner", "scripted", "--trunk-limits", "loose", "--objects", "1", "--episodes", "1"])
