@@ -1,0 +1,140 @@
+"""Consolidate ArtIEst after PPO: refit it on pooled, shuffled rollouts of the trained policy.
+
+During PPO, ArtIEst takes 20 optimiser steps per iteration (5 epochs x 4 mini-batches) on the
+current rollout, and each environment keeps its object for a whole episode (~31 iterations).
+The estimator therefore tracks the objects that are in the batch right now: the error the
+training log shows (~0.1 rad) is measured on objects it has just fitted, while on a fresh
+episode it is ~0.5 rad (``python -m planner.probe_artiest`` measures the exteroceptive part).
+This step collects rollouts of the trained policy on every training object, pools them and
+refits the ArtIEst modules on the shuffled pool with the same loss and learning rate. Actor,
+critic, history encoder and normaliser are not touched, so the policy sees the same inputs,
+only a better ``alpha_mix``.
+
+``python -m planner.consolidate SRC.pt DST.pt --steps 1500 --epochs 8``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from planner.networks import PlannerModel, artiest_loss, direction_error_rad
+
+
+def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_worker: int, seed: int) -> torch.Tensor:
+    """(N, obs_dim) observations from ``steps`` steps of every env; half the envs act with the
+    policy mean (as in evaluation), half sample (as in training)."""
+    from tqdm import tqdm
+
+    from planner.articulated import list_objects
+    from planner.vecenv import VecEnv
+
+    env = VecEnv(list_objects(cfg.split), cfg.env, envs_per_worker, workers, seed)
+    try:
+        env.set_curriculum(1.0, 1.0, 1.0)  # the paper's start distribution, the legged trunk limits
+        obs = torch.from_numpy(env.reset()).float()
+        mean_mask = (torch.arange(env.num_envs) % 2 == 0)[:, None]
+        rows = []
+        for _ in tqdm(range(steps), desc="collect", unit="step"):
+            with torch.no_grad():
+                actor_in, _, _, _ = model.features(obs)
+                dist = model.distribution(actor_in)
+                act = torch.where(mean_mask, dist.mean, dist.sample())
+            rows.append(obs)
+            nobs, _, _, _, _ = env.step(act.numpy())
+            obs = torch.from_numpy(nobs).float()
+        return torch.cat(rows)
+    finally:
+        env.close()
+
+
+def fit(model: PlannerModel, obs: torch.Tensor, epochs: int, lr: float, seed: int, batch: int = 512) -> dict[str, Any]:
+    """Refit ``model.artiest`` on ``obs`` (shuffled mini-batches); 10 % held out for the report."""
+    gen = torch.Generator().manual_seed(seed)
+    perm = torch.randperm(len(obs), generator=gen)
+    n_val = max(1, len(obs) // 10)
+    val, train = obs[perm[:n_val]], obs[perm[n_val:]]
+
+    def err(x: torch.Tensor) -> float:
+        with torch.no_grad():
+            out = []
+            for i in range(0, len(x), 4096):
+                xb = x[i : i + 4096]
+                _, _, art, g = model.features(xb)
+                out.append(direction_error_rad(art.alpha_mix, g["raw_alpha_gt"]))
+            return float(torch.cat(out).mean())
+
+    before = err(val)
+    opt = torch.optim.Adam(model.artiest.parameters(), lr=lr)
+    for _ in range(epochs):
+        order = torch.randperm(len(train), generator=gen)
+        for i in range(0, len(train), batch):
+            xb = train[order[i : i + batch]]
+            _, _, art, g = model.features(xb)
+            loss, _ = artiest_loss(art, g["raw_alpha_gt"], g["raw_opening_mask"].squeeze(-1), model.artiest.mode)
+            opt.zero_grad()
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(model.artiest.parameters(), 1.0)
+            opt.step()
+    return {"samples": len(obs), "val_err_before_rad": before, "val_err_after_rad": err(val)}
+
+
+def consolidate(
+    src: Path, dst: Path, steps: int, epochs: int, workers: int = 2, envs_per_worker: int = 24, seed: int = 0
+) -> dict:
+    """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``."""
+    from planner.config import load_config
+    from planner.observations import ObsLayout
+
+    t0 = time.time()
+    torch.manual_seed(seed)
+    cfg = load_config(src.parent / "config.json")
+    model = PlannerModel(cfg.model, ObsLayout(cfg.env.safe.dim))
+    d = torch.load(src, map_location="cpu", weights_only=False)
+    state = d["ppo"]["model"] if "ppo" in d else d["model"]
+    model.load_state_dict(state)
+    frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
+    obs = collect(model, cfg, steps, workers, envs_per_worker, seed)
+    report = fit(model, obs, epochs, cfg.ppo.artiest_learning_rate, seed)
+    for k, v in model.state_dict().items():  # only ArtIEst moved
+        if k in frozen and not torch.equal(frozen[k], v):
+            raise RuntimeError(f"consolidation changed {k}")
+    new_state = model.state_dict()
+    if "ppo" in d:
+        d["ppo"]["model"] = new_state
+    else:
+        d["model"] = new_state
+    d.setdefault("extra", {})["artiest_consolidation"] = {"steps": steps, "epochs": epochs, "seed": seed, **report}
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    torch.save(d, dst)
+    if dst.parent.resolve() != src.parent.resolve():
+        shutil.copyfile(src.parent / "config.json", dst.parent / "config.json")
+    report.update(
+        {"src": str(src), "dst": str(dst), "steps_per_env": steps, "epochs": epochs, "wall_s": time.time() - t0}
+    )
+    return report
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("src", type=Path, help="trained checkpoint (config.json beside it)")
+    p.add_argument("dst", type=Path, help="where to write the consolidated checkpoint")
+    p.add_argument("--steps", type=int, default=1500, help="steps per env to collect (750 = one 15 s episode)")
+    p.add_argument("--epochs", type=int, default=8)
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--envs-per-worker", type=int, default=24)
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    out = consolidate(a.src, a.dst, a.steps, a.epochs, a.workers, a.envs_per_worker, a.seed)
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
