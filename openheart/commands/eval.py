@@ -33,6 +33,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _eval(args: argparse.Namespace) -> int:
+    import torch
+
+    # One sample per step: intra-op threads only contend with MuJoCo (and with a second eval).
+    torch.set_num_threads(1)
     from openheart.evaluation import EvalConfig, evaluate
     from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
 
