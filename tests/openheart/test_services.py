@@ -100,9 +100,13 @@ def test_malformed_and_wrong_version_messages_are_rejected_and_counted(stack: St
 
 def test_realtime_clock_runs_on_the_wall_clock(stack: Stack) -> None:
     s = stack.episode(None, seed=0, seconds=1.0, clock="realtime")
-    assert s["aborted"] is None and s["clock"] == "realtime" and not s["fell"]
+    assert s["aborted"] is None and s["clock"] == "realtime"
     assert s["wall_s"] >= 0.95 * s["sim_s"]
-    assert isinstance(s["missed_deadlines"], int) and s["missed_deadlines"] >= 0
+    assert isinstance(s["missed_deadlines"], int) and 0 <= s["missed_deadlines"] <= s["physics_steps"]
+    # Standing needs the controller to keep up with 500 Hz: on a machine too slow for that the
+    # deadlines are missed (and counted) and the robot may fall; only a kept-up run must stand.
+    if s["missed_deadlines"] <= 0.05 * s["physics_steps"]:
+        assert not s["fell"]
 
 
 def test_an_episode_with_an_object(stack: Stack) -> None:
