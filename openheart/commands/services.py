@@ -11,6 +11,7 @@ from __future__ import annotations
 import argparse
 import json
 import logging
+import sys
 from pathlib import Path
 
 from openheart.keys import DEFAULT_ROBOT
@@ -205,6 +206,12 @@ def _run(args: argparse.Namespace) -> int:
         print(json.dumps(summary))
     else:
         _print_summary(summary, args.out)
+    from openheart.services.summary import ABORTED_BY_SIGNAL
+
+    if summary.get("aborted") == ABORTED_BY_SIGNAL:
+        # Ctrl-C reached the services before this process: the same exit as an interrupt here.
+        print("openheart: interrupted", file=sys.stderr)
+        return 130
     ok = summary.get("aborted") is None
     return 0 if ok else 1
 

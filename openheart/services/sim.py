@@ -46,7 +46,7 @@ from openheart.services.controller import damping_command
 from openheart.services.runtime import ServiceBase, Stopped, Tag
 from openheart.services.schedule import Schedule
 from openheart.services.simnode import SimNode, episode_summary, start_pose
-from openheart.services.summary import EpisodeSummary, Timings
+from openheart.services.summary import ABORTED_BY_SIGNAL, EpisodeSummary, Timings
 from openheart.transport import Bus
 
 CLOCKS = {"lockstep": Clock.LOCKSTEP, "realtime": Clock.REALTIME}
@@ -314,7 +314,7 @@ class SimService(ServiceBase):
             tag, payload = item
             if tag == Tag.STOP:
                 self._shutdown = True
-                raise _Abort("stopped by a signal")
+                raise _Abort(ABORTED_BY_SIGNAL)
             if tag == Tag.PEER:
                 service, alive = self.handle_peer(payload)
                 if not alive and service in peers:

@@ -11,6 +11,9 @@ import numpy as np
 #: An object counts as opened at this fraction of its range (the paper's success criterion).
 SUCCESS_FRACTION = 0.33
 
+#: ``aborted`` of an episode ended by SIGINT/SIGTERM (``openheart run`` exits 130 on it, as on Ctrl-C).
+ABORTED_BY_SIGNAL = "stopped by a signal"
+
 
 class Timings:
     """Durations of one repeated operation [s] (the last ``keep``); percentiles in microseconds."""
