@@ -89,16 +89,13 @@ def consolidate(
     src: Path, dst: Path, steps: int, epochs: int, workers: int = 2, envs_per_worker: int = 24, seed: int = 0
 ) -> dict:
     """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``."""
-    from planner.config import load_config
-    from planner.observations import ObsLayout
+    from planner.policy import LearnedPlanner
 
     t0 = time.time()
     torch.manual_seed(seed)
-    cfg = load_config(src.parent / "config.json")
-    model = PlannerModel(cfg.model, ObsLayout(cfg.env.safe.dim))
+    lp = LearnedPlanner.from_checkpoint(src)  # checks the checkpoint against its config.json
+    model, cfg = lp.model, lp.cfg
     d = torch.load(src, map_location="cpu", weights_only=False)
-    state = d["ppo"]["model"] if "ppo" in d else d["model"]
-    model.load_state_dict(state)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
     obs = collect(model, cfg, steps, workers, envs_per_worker, seed)
     report = fit(model, obs, epochs, cfg.ppo.artiest_learning_rate, seed)

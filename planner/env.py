@@ -275,7 +275,7 @@ class OpeningEnv:
     def _collision_ended(self) -> bool:
         """Count consecutive terminating contacts; True once they last ``collision_grace_s``."""
         mode = self.cfg.collision_termination
-        hit = {"none": False, "trunk": self.sim.trunk_collision, "any": self.sim.object_collision}[mode]
+        hit = self.sim.trunk_collision if mode == "trunk" else self.sim.object_collision and mode == "any"
         self.contact_steps = self.contact_steps + 1 if hit else 0
         grace = max(1, round(self.cfg.collision_grace_s / self.cfg.ideal.control_dt_s))
         return self.contact_steps >= grace
