@@ -10,7 +10,13 @@ refits the ArtIEst modules on the shuffled pool with the same loss and learning 
 critic, history encoder and normaliser are not touched, so the policy sees the same inputs,
 only a better ``alpha_mix``.
 
-``python -m planner.consolidate SRC.pt DST.pt --steps 1500 --epochs 8``
+With ``--bank N`` the pool also holds episode-start observations of N objects drawn by the
+object generator from the training ranges (:mod:`planner.geometry_bank`), oversampled to
+``--bank-fraction`` of every epoch: more geometry for the exteroceptive estimator, which is what
+the probe says limits it on unseen objects. The report gives the direction error of
+``alpha_mix`` on held-out rollouts and at episode start on the test objects (never fitted).
+
+``python -m planner.consolidate SRC.pt DST.pt --steps 1500 --epochs 8 --bank 1500``
 """
 
 from __future__ import annotations
@@ -54,12 +60,31 @@ def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_wo
         env.close()
 
 
-def fit(model: PlannerModel, obs: torch.Tensor, epochs: int, lr: float, seed: int, batch: int = 512) -> dict[str, Any]:
-    """Refit ``model.artiest`` on ``obs`` (shuffled mini-batches); 10 % held out for the report."""
+def fit(
+    model: PlannerModel,
+    obs: torch.Tensor,
+    epochs: int,
+    lr: float,
+    seed: int,
+    batch: int = 512,
+    bank: torch.Tensor | None = None,
+    bank_fraction: float = 0.25,
+    test: torch.Tensor | None = None,
+) -> dict[str, Any]:
+    """Refit ``model.artiest`` on ``obs`` (shuffled mini-batches); 10 % held out for the report.
+
+    ``bank`` rows are repeated so that they make about ``bank_fraction`` of each epoch;
+    ``test`` rows are only measured.
+    """
+    if not 0.0 <= bank_fraction < 1.0:
+        raise ValueError(f"bank_fraction must be in [0, 1), got {bank_fraction}")
     gen = torch.Generator().manual_seed(seed)
     perm = torch.randperm(len(obs), generator=gen)
     n_val = max(1, len(obs) // 10)
     val, train = obs[perm[:n_val]], obs[perm[n_val:]]
+    if bank is not None and len(bank) and bank_fraction > 0.0:
+        repeats = max(1, round(bank_fraction / (1.0 - bank_fraction) * len(train) / len(bank)))
+        train = torch.cat([train, bank.repeat(repeats, 1)])
 
     def err(x: torch.Tensor) -> float:
         with torch.no_grad():
@@ -71,6 +96,7 @@ def fit(model: PlannerModel, obs: torch.Tensor, epochs: int, lr: float, seed: in
             return float(torch.cat(out).mean())
 
     before = err(val)
+    test_before = err(test) if test is not None else None
     opt = torch.optim.Adam(model.artiest.parameters(), lr=lr)
     for _ in range(epochs):
         order = torch.randperm(len(train), generator=gen)
@@ -82,13 +108,29 @@ def fit(model: PlannerModel, obs: torch.Tensor, epochs: int, lr: float, seed: in
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.artiest.parameters(), 1.0)
             opt.step()
-    return {"samples": len(obs), "val_err_before_rad": before, "val_err_after_rad": err(val)}
+    out: dict[str, Any] = {"samples": len(obs), "val_err_before_rad": before, "val_err_after_rad": err(val)}
+    if bank is not None:
+        out["bank_samples"] = len(bank)
+    if test is not None:
+        out.update({"test_start_err_before_rad": test_before, "test_start_err_after_rad": err(test)})
+    return out
 
 
 def consolidate(
-    src: Path, dst: Path, steps: int, epochs: int, workers: int = 2, envs_per_worker: int = 24, seed: int = 0
+    src: Path,
+    dst: Path,
+    steps: int,
+    epochs: int,
+    workers: int = 2,
+    envs_per_worker: int = 24,
+    seed: int = 0,
+    bank: int = 0,
+    bank_starts: int = 4,
+    bank_fraction: float = 0.25,
+    test_starts: int = 10,
 ) -> dict:
     """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``."""
+    from planner.geometry_bank import bank_geometry, bank_observations, split_observations
     from planner.policy import LearnedPlanner
 
     t0 = time.time()
@@ -98,7 +140,18 @@ def consolidate(
     d = torch.load(src, map_location="cpu", weights_only=False)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
     obs = collect(model, cfg, steps, workers, envs_per_worker, seed)
-    report = fit(model, obs, epochs, cfg.ppo.artiest_learning_rate, seed)
+    bank_obs = bank_observations(cfg, bank_geometry(bank), bank_starts, seed + 3) if bank > 0 else None
+    test_obs = split_observations(cfg, "test", test_starts, seed + 2) if test_starts > 0 else None
+    report = fit(
+        model,
+        obs,
+        epochs,
+        cfg.ppo.artiest_learning_rate,
+        seed,
+        bank=bank_obs,
+        bank_fraction=bank_fraction,
+        test=test_obs,
+    )
     for k, v in model.state_dict().items():  # only ArtIEst moved
         if k in frozen and not torch.equal(frozen[k], v):
             raise RuntimeError(f"consolidation changed {k}")
@@ -107,7 +160,15 @@ def consolidate(
         d["ppo"]["model"] = new_state
     else:
         d["model"] = new_state
-    d.setdefault("extra", {})["artiest_consolidation"] = {"steps": steps, "epochs": epochs, "seed": seed, **report}
+    d.setdefault("extra", {})["artiest_consolidation"] = {
+        "steps": steps,
+        "epochs": epochs,
+        "seed": seed,
+        "bank": bank,
+        "bank_starts": bank_starts,
+        "bank_fraction": bank_fraction,
+        **report,
+    }
     dst.parent.mkdir(parents=True, exist_ok=True)
     torch.save(d, dst)
     if dst.parent.resolve() != src.parent.resolve():
@@ -127,8 +188,26 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--envs-per-worker", type=int, default=24)
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--bank", type=int, default=0, help="generated training-range objects added at episode start")
+    p.add_argument("--bank-starts", type=int, default=4, help="random robot starts per bank object")
+    p.add_argument("--bank-fraction", type=float, default=0.25, help="share of every epoch drawn from the bank")
+    p.add_argument("--test-starts", type=int, default=10, help="episode starts per test object for the report (0: off)")
     a = p.parse_args(argv)
-    out = consolidate(a.src, a.dst, a.steps, a.epochs, a.workers, a.envs_per_worker, a.seed)
+    if a.bank < 0 or a.bank_starts < 1 or not 0.0 <= a.bank_fraction < 1.0:
+        p.error("--bank must be >= 0, --bank-starts >= 1 and --bank-fraction in [0, 1)")
+    out = consolidate(
+        a.src,
+        a.dst,
+        a.steps,
+        a.epochs,
+        a.workers,
+        a.envs_per_worker,
+        a.seed,
+        bank=a.bank,
+        bank_starts=a.bank_starts,
+        bank_fraction=a.bank_fraction,
+        test_starts=a.test_starts,
+    )
     print(json.dumps(out, indent=2))
     return 0
 

@@ -5,9 +5,10 @@ from __future__ import annotations
 import shutil
 from pathlib import Path
 
+import pytest
 import torch
 
-from planner.consolidate import consolidate
+from planner.consolidate import consolidate, fit
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
 
@@ -17,11 +18,42 @@ def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
     shutil.copyfile(DEFAULT_CHECKPOINT, src)
     shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
     dst = tmp_path / "dst" / "planner.pt"
-    out = consolidate(src, dst, steps=12, epochs=2, workers=0, envs_per_worker=4, seed=0)
+    out = consolidate(src, dst, steps=12, epochs=2, workers=0, envs_per_worker=4, seed=0, test_starts=1)
     assert out["samples"] == 48
+    assert "bank_samples" not in out
+    assert 0.0 <= out["test_start_err_before_rad"] <= torch.pi
     assert 0.0 <= out["val_err_after_rad"] <= torch.pi
     a = torch.load(src, weights_only=False)["model"]
     b = torch.load(dst, weights_only=False)["model"]
     moved = {k for k in a if not torch.equal(a[k], b[k])}
     assert moved and all(k.startswith("artiest.") for k in moved)
     LearnedPlanner.from_checkpoint(dst)  # loads with the config copied beside it
+
+
+def test_consolidation_with_a_geometry_bank(tmp_path: Path) -> None:
+    src = tmp_path / "src" / "planner.pt"
+    src.parent.mkdir()
+    shutil.copyfile(DEFAULT_CHECKPOINT, src)
+    shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
+    out = consolidate(
+        src,
+        tmp_path / "dst.pt",
+        steps=4,
+        epochs=1,
+        workers=0,
+        envs_per_worker=2,
+        seed=0,
+        bank=3,
+        bank_starts=2,
+        test_starts=0,
+    )
+    assert out["bank_samples"] == 6  # 3 objects x 2 starts
+    assert "test_start_err_before_rad" not in out
+    meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
+    assert meta["bank"] == 3 and meta["bank_starts"] == 2
+
+
+def test_bank_fraction_is_checked() -> None:
+    model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
+    with pytest.raises(ValueError, match="bank_fraction"):
+        fit(model, torch.zeros(4, model.layout.dim), epochs=1, lr=1e-4, seed=0, bank_fraction=1.0)

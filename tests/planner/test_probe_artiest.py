@@ -5,7 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 from planner.policy import DEFAULT_CHECKPOINT
-from planner.probe_artiest import bank_geometry, probe
+from planner.geometry_bank import bank_geometry
+from planner.probe_artiest import probe
 
 
 def test_bank_geometry_cycles_types_and_has_alpha() -> None:

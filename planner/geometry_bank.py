@@ -1,0 +1,92 @@
+"""Closed-object observations for fitting and probing ArtIEst's exteroceptive estimator.
+
+A *geometry bank* is a set of objects drawn by the object generator from the **training**
+ranges (seeds 20000+k, never the test set's). Its episode-start observations (closed object,
+robot from the paper's start distribution) carry the GT opening direction, so they can train
+or probe the exteroceptive estimator on far more geometry than the 45 training objects.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+
+from planner.networks import EE_POSE_IN_PROPRIO, PlannerModel
+
+
+def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(handle corners, panel corners, alpha) of ``n`` generated objects, cycling over the
+    15 (articulation, handle) types, drawn from the training ranges."""
+    from assets.build import build
+    from assets.sampling import sample_object
+    from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES
+
+    out = []
+    k = 0
+    while len(out) < n:
+        joint_type, direction = ARTICULATION_TYPES[k % len(ARTICULATION_TYPES)]
+        handle = HANDLE_TYPES[(k // len(ARTICULATION_TYPES)) % len(HANDLE_TYPES)]
+        try:
+            _, ann = build(sample_object(f"bank_{k}", "train", seed0 + k, joint_type, direction, handle))
+            out.append((ann.handle_corners_world, ann.panel_corners_world, ann.alpha_world))
+        except RuntimeError:
+            pass  # no valid draw for this seed
+        k += 1
+    return out
+
+
+def bank_observations(cfg: Any, geometry: list, per_object: int, seed: int) -> torch.Tensor:
+    """Episode-start observations of each bank object from ``per_object`` random starts."""
+    from controllers.ideal import IdealTracker
+    from planner.env import sample_start
+    from planner.features import FeatureBuilder
+
+    tracker = IdealTracker(None, cfg.env.ideal)
+    fb = FeatureBuilder(cfg.env.safe)
+    rng = np.random.default_rng(seed)
+    rows = []
+    for handle, panel, alpha in geometry:
+        for _ in range(per_object):
+            xy, yaw = sample_start(cfg.env, rng, float(rng.uniform(0.0, 1.0)))
+            tracker.reset(xy, yaw, rng)
+            state = tracker.robot_state()
+            pos, _ = tracker.base_pose()
+            fb.reset(state, handle, panel, rng)
+            c, s = np.cos(yaw), np.sin(yaw)
+            rot = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+            priv = {
+                "alpha_gt": rot.T @ alpha,
+                "opening_mask": np.zeros(1),
+                "contact": np.zeros(1),
+                "privileged": np.zeros(9),
+            }
+            rows.append(fb.observe(state, pos, state.base_quat_xyzw, priv)[0])
+    return torch.tensor(np.array(rows), dtype=torch.float32)
+
+
+def split_observations(cfg: Any, split: str, per_object: int, seed: int) -> torch.Tensor:
+    """Episode-start observations of every object of ``split`` from ``per_object`` random starts."""
+    from planner.articulated import list_objects
+    from planner.env import OpeningEnv
+
+    objs = list_objects(split)
+    env = OpeningEnv(objs, cfg.env, seed=seed)
+    rows = []
+    for k in range(len(objs)):
+        for _ in range(per_object):
+            env.start_scale = float(env.rng.uniform(0.0, 1.0))
+            rows.append(env.reset(k))
+    return torch.tensor(np.array(rows), dtype=torch.float32)
+
+
+def ext_inputs(model: PlannerModel, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+    """(exteroceptive estimator input, GT alpha) of flat observations ``obs``.
+
+    The input is the one :meth:`PlannerModel.features` gives the estimator: SAFE handle ++
+    panel, robot orientation, EE pose.
+    """
+    g = model.groups(obs)
+    inp = torch.cat([g["safe_handle"], g["safe_panel"], g["orientation"], g["proprio"][..., EE_POSE_IN_PROPRIO]], -1)
+    return inp, obs[:, model.layout.slices()["alpha_gt"]]
