@@ -19,7 +19,6 @@ import time
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import torch
 
 from planner.geometry_bank import bank_geometry, bank_observations, ext_inputs, split_observations

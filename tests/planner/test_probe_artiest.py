@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from planner.policy import DEFAULT_CHECKPOINT
 from planner.geometry_bank import bank_geometry
+from planner.policy import DEFAULT_CHECKPOINT
 from planner.probe_artiest import probe
 
 
