@@ -10,6 +10,11 @@ Success: the object opened to at least 33 % of its range within 15 s.
 ArtIEst direction error [rad]: angle between the planner's ``alpha_mix`` and the GT alpha,
 averaged over the steps before the gripper first touches the moving part ("before contact"),
 the steps where it touches it ("during contact"), and every step ("entire episode").
+
+Re-grasp: the gripper touches the moving part again after losing it for at least
+``REGRASP_GAP_S`` (the paper observes that the policy re-grasps after a slip). Each episode's
+seed depends only on (split seed, object, episode), so ``workers > 1`` gives the same results as
+one process, in less time.
 """
 
 from __future__ import annotations
@@ -29,6 +34,7 @@ SUCCESS_FRACTION = 0.33
 EPISODE_S = 15.0
 ODOM_PERIOD_S = 0.1
 FALL_HEIGHT_M = 0.17
+REGRASP_GAP_S = 0.2
 _GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
 
 
@@ -54,7 +60,23 @@ class EpisodeResult:
     err_during: list[float] = field(default_factory=list)
     err_entire: list[float] = field(default_factory=list)
     fell: bool = False
+    regrasps: int = 0
+    episode: int = 0
+    seed: int = 0
     wall_s: float = 0.0
+
+    def record(self) -> dict[str, Any]:
+        """The per-episode line of the JSON report."""
+        return {
+            "object": self.object,
+            "episode": self.episode,
+            "seed": self.seed,
+            "success": self.success,
+            "open_fraction": self.open_fraction,
+            "fell": self.fell,
+            "regrasps": self.regrasps,
+            "wall_s": self.wall_s,
+        }
 
 
 def _angle(a: np.ndarray, b: np.ndarray) -> float:
@@ -85,6 +107,25 @@ class _Contact:
             if (self.gripper[g1] and self.moving[g2]) or (self.gripper[g2] and self.moving[g1]):
                 return True
         return False
+
+
+class RegraspCounter:
+    """Counts contact onsets that follow a loss of contact of at least ``gap_steps`` steps
+    (the first touch is a grasp, not a re-grasp)."""
+
+    def __init__(self, gap_steps: int) -> None:
+        self.gap_steps = gap_steps
+        self.count = 0
+        self._touched = self._in_contact = False
+        self._lost = 0
+
+    def update(self, in_contact: bool) -> int:
+        if in_contact and not self._in_contact and self._touched and self._lost >= self.gap_steps:
+            self.count += 1
+        self._lost = 0 if in_contact else self._lost + 1
+        self._touched = self._touched or in_contact
+        self._in_contact = in_contact
+        return self.count
 
 
 def _perception(obj: Any, state: RobotState, stamp_s: float) -> ObjectPerception:
@@ -146,6 +187,7 @@ def run_episode(
     perception = _perception(obj, state, state.stamp_s)
     planner.reset(state, perception, seed)
     touched = in_contact = False
+    regrasp = RegraspCounter(max(1, round(REGRASP_GAP_S / planner.control_dt_s)))
     last_odom = state.stamp_s
     for k in range(n_steps):
         state = get_state(k)
@@ -174,11 +216,22 @@ def run_episode(
                 res.fell = True
                 break
         in_contact = contact(data)
+        res.regrasps = regrasp.update(in_contact)
         touched = touched or in_contact
         res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
     res.success = res.open_fraction >= SUCCESS_FRACTION
     res.wall_s = time.time() - t_wall
     return res
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
+    """95 % Wilson score interval of a success rate (sane at 0 and n, unlike the normal one)."""
+    if n <= 0:
+        return 0.0, 1.0
+    p = successes / n
+    centre = (p + z * z / (2 * n)) / (1 + z * z / n)
+    half = z * np.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
 def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
@@ -195,31 +248,83 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "artiest_err_before_rad": float(np.mean(before)) if before else None,
         "artiest_err_during_rad": float(np.mean(during)) if during else None,
         "artiest_err_entire_rad": float(np.mean(entire)) if entire else None,
+        "success_ci95": list(wilson_interval(sum(r.success for r in results), len(results))),
         "falls": int(sum(r.fell for r in results)),
+        "regrasp_episodes": int(sum(r.regrasps > 0 for r in results)),
+        "regrasp_successes": int(sum(r.regrasps > 0 and r.success for r in results)),
         "wall_s": float(sum(r.wall_s for r in results)),
     }
 
 
-def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False) -> dict[str, Any]:
-    """Run ``cfg.episodes`` episodes per object of ``cfg.split``; returns the summary dict."""
+def _objects(cfg: EvalConfig) -> list[Any]:
     from planner.articulated import list_objects
 
     objs = list_objects(cfg.split)
     if cfg.objects is not None and cfg.objects < len(objs):
         idx = np.random.default_rng(cfg.seed).choice(len(objs), cfg.objects, replace=False)
         objs = [objs[i] for i in sorted(idx)]
-    results = []
+    return objs
+
+
+def _episode_seed(cfg: EvalConfig, obj_index: int, episode: int) -> int:
+    return cfg.seed * 100003 + obj_index * 101 + episode
+
+
+_worker: dict[str, Any] = {}
+
+
+def _worker_init(cfg: EvalConfig, make_planner: Any) -> None:
+    import torch
+
+    torch.set_num_threads(1)
+    _worker.update(cfg=cfg, objs=_objects(cfg), planner=make_planner())
+
+
+def _worker_run(job: tuple[int, int]) -> EpisodeResult:
+    i, e = job
+    cfg: EvalConfig = _worker["cfg"]
+    return _run(cfg, _worker["objs"][i], _worker["planner"], i, e)
+
+
+def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> EpisodeResult:
+    seed = _episode_seed(cfg, i, e)
+    res = run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend)
+    res.episode, res.seed = e, seed
+    return res
+
+
+def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers: int = 1) -> dict[str, Any]:
+    """Run ``cfg.episodes`` episodes per object of ``cfg.split``; returns the summary dict.
+
+    ``workers > 1`` runs episodes in that many processes; ``make_planner`` must then pickle
+    (a top-level function, a class or a ``functools.partial`` of one).
+    """
     from tqdm import tqdm
 
-    bar = tqdm(total=len(objs) * cfg.episodes, disable=not progress, desc=f"eval {cfg.split}")
-    planner = make_planner()
-    for i, obj in enumerate(objs):
-        for e in range(cfg.episodes):
-            seed = cfg.seed * 100003 + i * 101 + e
-            results.append(run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend))
+    if workers < 1:
+        raise ConfigError(f"workers must be >= 1, got {workers}")
+    objs = _objects(cfg)
+    jobs = [(i, e) for i in range(len(objs)) for e in range(cfg.episodes)]
+    bar = tqdm(total=len(jobs), disable=not progress, desc=f"eval {cfg.split}")
+    results: list[EpisodeResult] = []
+    if workers == 1:
+        planner = make_planner()
+        for i, e in jobs:
+            results.append(_run(cfg, objs[i], planner, i, e))
             bar.update(1)
+    else:
+        import multiprocessing as mp
+
+        with mp.get_context("spawn").Pool(min(workers, len(jobs)), _worker_init, (cfg, make_planner)) as pool:
+            for res in pool.imap_unordered(_worker_run, jobs):
+                results.append(res)
+                bar.update(1)
+                bar.set_postfix(success=f"{np.mean([r.success for r in results]):.2f}")
+        order = {o.name: k for k, o in enumerate(objs)}
+        results.sort(key=lambda r: (order[r.object], r.episode))
     bar.close()
     out = summarize(results, cfg.low_level, cfg.split)
     out["config"] = asdict(cfg)
     out["per_object"] = {o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for o in objs}
+    out["per_episode"] = [r.record() for r in results]
     return out

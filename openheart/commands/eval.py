@@ -27,12 +27,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="--low-level ideal only: the legged robot's trunk limits, or the loose ones of the first checkpoints",
     )
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
     p.add_argument("--out", type=Path, default=None, help="also write the JSON here")
     p.set_defaults(handler=_eval)
 
 
 def _eval(args: argparse.Namespace) -> int:
+    from functools import partial
+
     import torch
 
     # One sample per step: intra-op threads only contend with MuJoCo (and with a second eval).
@@ -42,6 +45,8 @@ def _eval(args: argparse.Namespace) -> int:
 
     if args.trunk_limits == "loose" and args.low_level != "ideal":
         raise SystemExit("--trunk-limits loose applies to --low-level ideal only")
+    if args.workers < 1 or args.episodes < 1:
+        raise SystemExit("--workers and --episodes must be >= 1")
     cfg = EvalConfig(
         split=args.split,
         episodes=args.episodes,
@@ -55,14 +60,15 @@ def _eval(args: argparse.Namespace) -> int:
             raise SystemExit("--checkpoint applies to --planner learned only")
         from planner.scripted import ScriptedPlanner
 
-        out = evaluate(cfg, lambda: ScriptedPlanner("handle"), progress=not args.json)
+        out = evaluate(cfg, partial(ScriptedPlanner, "handle"), progress=not args.json, workers=args.workers)
         out["planner"] = "scripted"
     else:
         ckpt = args.checkpoint or DEFAULT_CHECKPOINT
         LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
         # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
         limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
-        out = evaluate(cfg, lambda: LearnedPlanner.from_checkpoint(ckpt, base_vel_limit=limit), progress=not args.json)
+        make = partial(LearnedPlanner.from_checkpoint, ckpt, base_vel_limit=limit)
+        out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
         out["checkpoint"] = str(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)

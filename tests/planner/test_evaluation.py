@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from openheart.evaluation import run_episode, summarize
+from openheart.evaluation import EvalConfig, RegraspCounter, evaluate, run_episode, summarize, wilson_interval
 from planner.articulated import procedural_objects
 from planner.config import TrainConfig
 from planner.policy import LearnedPlanner
@@ -53,3 +53,35 @@ def test_eval_cli_rejects_loose_trunk_on_the_legged_robot() -> None:
 
     with pytest.raises(SystemExit, match="--low-level ideal only"):
         main(["eval", "--planner", "scripted", "--trunk-limits", "loose", "--objects", "1", "--episodes", "1"])
+
+
+def test_regrasp_counts_onsets_after_a_long_enough_loss() -> None:
+    c = RegraspCounter(gap_steps=3)
+    seq = [0, 1, 1, 0, 1]  # first grasp, a 1-step flicker: no re-grasp
+    seq += [0, 0, 0, 1]  # lost for 3 steps, touched again: one re-grasp
+    seq += [0, 0, 0, 0, 0, 1, 1]  # another
+    counts = [c.update(bool(x)) for x in seq]
+    assert counts[4] == 0 and counts[8] == 1 and counts[-1] == 2
+    assert RegraspCounter(3).update(True) == 0
+
+
+def test_wilson_interval() -> None:
+    lo, hi = wilson_interval(0, 10)
+    assert lo == 0.0 and 0.25 < hi < 0.35  # 0/10: [0, 0.278]
+    lo, hi = wilson_interval(11, 30)
+    assert lo < 11 / 30 < hi and abs(lo - 0.219) < 0.005 and abs(hi - 0.545) < 0.005
+    assert wilson_interval(0, 0) == (0.0, 1.0)
+
+
+def test_parallel_evaluation_matches_one_process() -> None:
+    from functools import partial
+
+    from planner.scripted import ScriptedPlanner
+
+    cfg = EvalConfig(split="train", episodes=2, objects=2, low_level="ideal", episode_s=1.0)
+    make = partial(ScriptedPlanner, "handle")
+    one, two = evaluate(cfg, make), evaluate(cfg, make, workers=2)
+    strip = [{k: v for k, v in r.items() if k != "wall_s"} for r in one["per_episode"]]
+    assert strip == [{k: v for k, v in r.items() if k != "wall_s"} for r in two["per_episode"]]
+    assert len(strip) == 4 and [r["episode"] for r in strip] == [0, 1, 0, 1]
+    assert one["success_rate"] == two["success_rate"] and one["success_ci95"] == two["success_ci95"]
