@@ -18,6 +18,10 @@ from torch import nn
 from planner.networks import PlannerModel, artiest_loss
 from planner.observations import PROPRIO_DIM
 
+#: Bounds of the KL-adaptive learning rate (rsl_rl's).
+MIN_LEARNING_RATE = 1e-5
+MAX_LEARNING_RATE = 1e-2
+
 
 @dataclass(frozen=True)
 class PPOConfig:
@@ -185,6 +189,12 @@ class PPO:
         _, critic_in, _, _ = self.model.features(last_obs)
         self.storage.compute_returns(self.model.critic(critic_in).squeeze(-1), self.cfg.gamma, self.cfg.lam)
 
+    def set_learning_rate(self, lr: float) -> None:
+        """The actor/critic/encoder learning rate, kept in rsl_rl's [1e-5, 1e-2]."""
+        self.learning_rate = float(min(MAX_LEARNING_RATE, max(MIN_LEARNING_RATE, lr)))
+        for pg in self.optimizer.param_groups:
+            pg["lr"] = self.learning_rate
+
     def update(self) -> dict[str, float]:
         c, m = self.cfg, self.model
         sums: dict[str, float] = {}
@@ -207,11 +217,9 @@ class PPO:
                     .mean()
                 )
                 if kl > c.desired_kl * 2.0:
-                    self.learning_rate = max(1e-5, self.learning_rate / 1.5)
+                    self.set_learning_rate(self.learning_rate / 1.5)
                 elif 0.0 < kl < c.desired_kl / 2.0:
-                    self.learning_rate = min(1e-2, self.learning_rate * 1.5)
-                for pg in self.optimizer.param_groups:
-                    pg["lr"] = self.learning_rate
+                    self.set_learning_rate(self.learning_rate * 1.5)
             ratio = torch.exp(log_prob - b.old_log_prob)
             surrogate = torch.max(
                 -b.advantages * ratio, -b.advantages * ratio.clamp(1 - c.clip_param, 1 + c.clip_param)

@@ -21,7 +21,7 @@ from planner.articulated import list_objects
 from planner.config import TrainConfig, save_config
 from planner.networks import PlannerModel, direction_error_rad
 from planner.observations import ObsLayout
-from planner.ppo import PPO
+from planner.ppo import MIN_LEARNING_RATE, PPO
 from planner.vecenv import VecEnv
 
 
@@ -74,7 +74,10 @@ class Runner:
         this run's config, at iteration 0 (fine-tuning in a changed environment).
 
         An exported checkpoint (``planner.export``: weights only) starts fresh optimisers and
-        an empty success history.
+        an empty success history. Its learning rate then starts at the adaptive schedule's
+        floor, not at the config's: fresh Adam moves every weight by about the learning rate on
+        its first steps, and at 1e-3 that threw a trained policy far off (KL ~ 26 on the first
+        iteration); the KL rule raises it from there if the policy barely moves.
         """
         if not path.is_file():
             raise CheckpointError(f"checkpoint not found: {path}")
@@ -84,6 +87,7 @@ class Runner:
                 self.alg.load_state_dict(d["ppo"])
             else:
                 self.model.load_state_dict(d["model"])
+                self.alg.set_learning_rate(MIN_LEARNING_RATE)
         except (KeyError, RuntimeError, ValueError) as e:
             raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
         self.success.extend(d.get("extra", {}).get("success_history", []))

@@ -53,3 +53,17 @@ def test_init_from_loads_weights_at_iteration_zero(tmp_path: Path, monkeypatch) 
         assert torch.equal(a, b)
     ft.learn(1, progress=False)
     assert ft.iteration == 1 and (tmp_path / "ft" / "model_1.pt").is_file()
+
+
+def test_init_from_an_exported_checkpoint_starts_at_the_lowest_learning_rate(tmp_path: Path, monkeypatch) -> None:
+    from planner.export import export
+    from planner.ppo import MIN_LEARNING_RATE
+
+    objs = procedural_objects("test", tmp_path / "objs")[:2]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    cfg = dataclasses.replace(TrainConfig(), num_workers=0, envs_per_worker=2, num_steps_per_env=4, save_interval=1)
+    Runner(cfg, tmp_path / "src").learn(1, progress=False)
+    export(tmp_path / "src" / "model_latest.pt", tmp_path / "exp" / "planner.pt", "test")
+    ft = Runner(cfg, tmp_path / "ft", init_from=tmp_path / "exp" / "planner.pt")
+    assert ft.alg.learning_rate == MIN_LEARNING_RATE
+    assert all(pg["lr"] == MIN_LEARNING_RATE for pg in ft.alg.optimizer.param_groups)
