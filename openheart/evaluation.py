@@ -11,7 +11,8 @@ ArtIEst direction error [rad]: angle between the planner's ``alpha_mix`` and the
 averaged over the steps before the gripper first touches the moving part ("before contact"),
 the steps where it touches it ("during contact"), and every step ("entire episode").
 
-Re-grasp: the gripper touches the moving part again after losing it for at least
+Grasp: both fingers touch the moving part while the gripper is commanded closed (the training
+environment's definition). Re-grasp: a grasp after the previous one was lost for at least
 ``REGRASP_GAP_S`` (the paper observes that the policy re-grasps after a slip). Each episode's
 seed depends only on (split seed, object, episode), so ``workers > 1`` gives the same results as
 one process, in less time.
@@ -93,38 +94,46 @@ def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
 
 
 class _Contact:
-    """Whether the gripper touches the object's moving part."""
+    """Which gripper parts touch the object's moving part."""
 
     def __init__(self, model: mujoco.MjModel, moving_body: int) -> None:
-        grip = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in _GRIPPER_BODIES]
-        self.gripper = np.isin(model.geom_bodyid, grip)
+        def geoms_of(names: tuple[str, ...]) -> np.ndarray:
+            return np.isin(model.geom_bodyid, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in names])
+
+        self.gripper = geoms_of(_GRIPPER_BODIES)
+        self.left, self.right = geoms_of(("left_finger_link",)), geoms_of(("right_finger_link",))
         self.moving = np.array([_descends(model, int(model.geom_bodyid[g]), moving_body) for g in range(model.ngeom)])
 
-    def __call__(self, data: mujoco.MjData) -> bool:
+    def __call__(self, data: mujoco.MjData) -> tuple[bool, bool]:
+        """(any gripper part touches the moving part, both fingers do)."""
+        any_part = left = right = False
         for i in range(data.ncon):
             c = data.contact[i]
             g1, g2 = int(c.geom1), int(c.geom2)
-            if (self.gripper[g1] and self.moving[g2]) or (self.gripper[g2] and self.moving[g1]):
-                return True
-        return False
+            for a, b in ((g1, g2), (g2, g1)):
+                if self.gripper[a] and self.moving[b]:
+                    any_part = True
+                    left = left or bool(self.left[a])
+                    right = right or bool(self.right[a])
+        return any_part, left and right
 
 
 class RegraspCounter:
-    """Counts contact onsets that follow a loss of contact of at least ``gap_steps`` steps
-    (the first touch is a grasp, not a re-grasp)."""
+    """Counts grasp onsets that follow a loss of the grasp of at least ``gap_steps`` steps
+    (the first grasp is not a re-grasp)."""
 
     def __init__(self, gap_steps: int) -> None:
         self.gap_steps = gap_steps
         self.count = 0
-        self._touched = self._in_contact = False
+        self._grasped_once = self._grasped = False
         self._lost = 0
 
-    def update(self, in_contact: bool) -> int:
-        if in_contact and not self._in_contact and self._touched and self._lost >= self.gap_steps:
+    def update(self, grasped: bool) -> int:
+        if grasped and not self._grasped and self._grasped_once and self._lost >= self.gap_steps:
             self.count += 1
-        self._lost = 0 if in_contact else self._lost + 1
-        self._touched = self._touched or in_contact
-        self._in_contact = in_contact
+        self._lost = 0 if grasped else self._lost + 1
+        self._grasped_once = self._grasped_once or grasped
+        self._grasped = grasped
         return self.count
 
 
@@ -215,8 +224,8 @@ def run_episode(
             if world.base_height_m() < FALL_HEIGHT_M:
                 res.fell = True
                 break
-        in_contact = contact(data)
-        res.regrasps = regrasp.update(in_contact)
+        in_contact, both_fingers = contact(data)
+        res.regrasps = regrasp.update(both_fingers and cmd.gripper_close)
         touched = touched or in_contact
         res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
     res.success = res.open_fraction >= SUCCESS_FRACTION
