@@ -36,7 +36,16 @@ EPISODE_S = 15.0
 ODOM_PERIOD_S = 0.1
 FALL_HEIGHT_M = 0.17
 REGRASP_GAP_S = 0.2
+FALL_CONTACT_WINDOW_S = 1.0
 _GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
+_ARM_BODIES = (
+    "arm_base_link",
+    "shoulder_link",
+    "upper_arm_link",
+    "upper_forearm_link",
+    "lower_forearm_link",
+    "wrist_link",
+)
 
 
 @dataclass(frozen=True)
@@ -62,6 +71,8 @@ class EpisodeResult:
     err_entire: list[float] = field(default_factory=list)
     fell: bool = False
     regrasps: int = 0
+    #: on a fall: "robot body>other geom" pairs in contact during the last FALL_CONTACT_WINDOW_S
+    fall_contacts: list[str] = field(default_factory=list)
     episode: int = 0
     seed: int = 0
     wall_s: float = 0.0
@@ -76,6 +87,7 @@ class EpisodeResult:
             "open_fraction": self.open_fraction,
             "fell": self.fell,
             "regrasps": self.regrasps,
+            "fall_contacts": self.fall_contacts,
             "wall_s": self.wall_s,
         }
 
@@ -137,6 +149,40 @@ class RegraspCounter:
         return self.count
 
 
+class _RobotContacts:
+    """When each robot body last touched something other than the robot (what was the robot
+    touching before it fell?). Feet are left out, and so are the trunk and legs on the floor:
+    a falling robot lands on them, so they tell nothing of the cause."""
+
+    def __init__(self, model: mujoco.MjModel, feet: np.ndarray, moving: np.ndarray) -> None:
+        base = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "base")
+        self.moving = moving
+        root = int(model.body_rootid[base])
+        self.model = model
+        self.robot = np.array([int(model.body_rootid[model.geom_bodyid[g]]) == root for g in range(model.ngeom)])
+        self.feet = np.isin(np.arange(model.ngeom), feet)
+        limb = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in (*_GRIPPER_BODIES, *_ARM_BODIES)]
+        self.limb = np.isin(model.geom_bodyid, limb)
+        self.floor = np.array(
+            [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) == "floor" for g in range(model.ngeom)]
+        )
+        self.last_s: dict[str, float] = {}
+
+    def update(self, data: mujoco.MjData) -> None:
+        m = self.model
+        for i in range(data.ncon):
+            c = data.contact[i]
+            for a, b in ((int(c.geom1), int(c.geom2)), (int(c.geom2), int(c.geom1))):
+                if self.robot[a] and not self.robot[b] and not self.feet[a] and (self.limb[a] or not self.floor[b]):
+                    body = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(m.geom_bodyid[a]))
+                    name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, b) or f"geom{b}"
+                    other = "floor" if self.floor[b] else f"{'moving' if self.moving[b] else 'static'}:{name}"
+                    self.last_s[f"{body}>{other}"] = float(data.time)
+
+    def since(self, t_s: float) -> list[str]:
+        return sorted(k for k, v in self.last_s.items() if v >= t_s)
+
+
 def _perception(obj: Any, state: RobotState, stamp_s: float) -> ObjectPerception:
     return ObjectPerception(
         handle_corners_world=obj.handle_corners_world,
@@ -192,6 +238,8 @@ def run_episode(
         raise ConfigError(f"unknown low level {low_level!r}; use qp or ideal")
     jidx = JointIndex.of(model, obj)
     contact = _Contact(model, jidx.moving_body)
+    if low_level != "ideal":
+        robot_contacts = _RobotContacts(model, world.idx.foot_geoms, contact.moving)
     state = get_state()
     perception = _perception(obj, state, state.stamp_s)
     planner.reset(state, perception, seed)
@@ -221,8 +269,10 @@ def run_episode(
                     jc = ctrl.step(world.robot_state(k), cmd)
                 world.apply_joint_command(jc)
                 world.step()
+            robot_contacts.update(data)
             if world.base_height_m() < FALL_HEIGHT_M:
                 res.fell = True
+                res.fall_contacts = robot_contacts.since(float(data.time) - FALL_CONTACT_WINDOW_S)
                 break
         in_contact, both_fingers = contact(data)
         res.regrasps = regrasp.update(both_fingers and cmd.gripper_close)
@@ -231,6 +281,35 @@ def run_episode(
     res.success = res.open_fraction >= SUCCESS_FRACTION
     res.wall_s = time.time() - t_wall
     return res
+
+
+_ARM_BODIES = (
+    "arm_base_link",
+    "shoulder_link",
+    "upper_arm_link",
+    "upper_forearm_link",
+    "lower_forearm_link",
+    "wrist_link",
+)
+
+
+def fall_causes(results: list[EpisodeResult]) -> dict[str, int]:
+    """Falls by what the robot touched in the second before: ``<part>><where>`` with part one of
+    gripper / arm / body (trunk and legs) and where one of floor / moving (the door or drawer) /
+    static (the carcass); each fall counted once per pair; ``none``: it touched nothing but its
+    feet."""
+    out: dict[str, int] = {}
+    for r in results:
+        if not r.fell:
+            continue
+        pairs = set()
+        for key in r.fall_contacts:
+            body, other = key.split(">", 1)
+            part = "gripper" if body in _GRIPPER_BODIES else "arm" if body in _ARM_BODIES else "body"
+            pairs.add(f"{part}>{other.split(':', 1)[0]}")
+        for k in pairs or {"none"}:
+            out[k] = out.get(k, 0) + 1
+    return dict(sorted(out.items()))
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -259,6 +338,7 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "artiest_err_entire_rad": float(np.mean(entire)) if entire else None,
         "success_ci95": list(wilson_interval(sum(r.success for r in results), len(results))),
         "falls": int(sum(r.fell for r in results)),
+        "fall_causes": fall_causes(results),
         "regrasp_episodes": int(sum(r.regrasps > 0 for r in results)),
         "regrasp_successes": int(sum(r.regrasps > 0 and r.success for r in results)),
         "wall_s": float(sum(r.wall_s for r in results)),

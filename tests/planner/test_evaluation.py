@@ -4,7 +4,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from openheart.evaluation import EvalConfig, RegraspCounter, evaluate, run_episode, summarize, wilson_interval
+from openheart.evaluation import (
+    EpisodeResult,
+    EvalConfig,
+    RegraspCounter,
+    evaluate,
+    fall_causes,
+    run_episode,
+    summarize,
+    wilson_interval,
+)
 from planner.articulated import procedural_objects
 from planner.config import TrainConfig
 from planner.policy import LearnedPlanner
@@ -85,3 +94,22 @@ def test_parallel_evaluation_matches_one_process() -> None:
     assert strip == [{k: v for k, v in r.items() if k != "wall_s"} for r in two["per_episode"]]
     assert len(strip) == 4 and [r["episode"] for r in strip] == [0, 1, 0, 1]
     assert one["success_rate"] == two["success_rate"] and one["success_ci95"] == two["success_ci95"]
+
+
+def test_fall_causes_group_the_contacts_before_a_fall() -> None:
+    def ep(fell: bool, contacts: list[str]) -> EpisodeResult:
+        return EpisodeResult(object="o", success=False, open_fraction=0.0, fell=fell, fall_contacts=contacts)
+
+    results = [
+        ep(True, ["left_finger_link>static:obj_face_low", "right_finger_link>static:obj_face_low", "wrist_link>floor"]),
+        ep(True, ["upper_arm_link>moving:obj_panel", "FR_thigh>static:obj_plinth"]),
+        ep(True, []),
+        ep(False, ["left_finger_link>static:obj_face_low"]),  # no fall: not counted
+    ]
+    assert fall_causes(results) == {
+        "arm>floor": 1,
+        "arm>moving": 1,
+        "body>static": 1,
+        "gripper>static": 1,
+        "none": 1,
+    }
