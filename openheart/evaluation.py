@@ -283,16 +283,6 @@ def run_episode(
     return res
 
 
-_ARM_BODIES = (
-    "arm_base_link",
-    "shoulder_link",
-    "upper_arm_link",
-    "upper_forearm_link",
-    "lower_forearm_link",
-    "wrist_link",
-)
-
-
 def fall_causes(results: list[EpisodeResult]) -> dict[str, int]:
     """Falls by what the robot touched in the second before: ``<part>><where>`` with part one of
     gripper / arm / body (trunk and legs) and where one of floor / moving (the door or drawer) /
