@@ -156,9 +156,7 @@ class _RobotContacts:
 
     def __init__(self, model: mujoco.MjModel, feet: np.ndarray, moving: np.ndarray) -> None:
         base = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "base")
-        self.moving = moving
         root = int(model.body_rootid[base])
-        self.model = model
         self.robot = np.array([int(model.body_rootid[model.geom_bodyid[g]]) == root for g in range(model.ngeom)])
         self.feet = np.isin(np.arange(model.ngeom), feet)
         limb = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in (*_GRIPPER_BODIES, *_ARM_BODIES)]
@@ -166,18 +164,22 @@ class _RobotContacts:
         self.floor = np.array(
             [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) == "floor" for g in range(model.ngeom)]
         )
+        # Names looked up once: update() runs at every planner step.
+        self.body_of = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(b)) for b in model.geom_bodyid]
+        self.label_of = [
+            "floor"
+            if self.floor[g]
+            else f"{'moving' if moving[g] else 'static'}:{mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) or f'geom{g}'}"
+            for g in range(model.ngeom)
+        ]
         self.last_s: dict[str, float] = {}
 
     def update(self, data: mujoco.MjData) -> None:
-        m = self.model
         for i in range(data.ncon):
             c = data.contact[i]
             for a, b in ((int(c.geom1), int(c.geom2)), (int(c.geom2), int(c.geom1))):
                 if self.robot[a] and not self.robot[b] and not self.feet[a] and (self.limb[a] or not self.floor[b]):
-                    body = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, int(m.geom_bodyid[a]))
-                    name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, b) or f"geom{b}"
-                    other = "floor" if self.floor[b] else f"{'moving' if self.moving[b] else 'static'}:{name}"
-                    self.last_s[f"{body}>{other}"] = float(data.time)
+                    self.last_s[f"{self.body_of[a]}>{self.label_of[b]}"] = float(data.time)
 
     def since(self, t_s: float) -> list[str]:
         return sorted(k for k, v in self.last_s.items() if v >= t_s)
