@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any
 
 from controllers.ideal import IdealConfig
-from openheart.errors import CheckpointError
+from openheart.errors import CheckpointError, ConfigError
 from planner.env import EnvConfig
 from planner.networks import ModelConfig
 from planner.ppo import PPOConfig
@@ -37,6 +37,12 @@ class CurriculumConfig:
     time_gain: float = 0.9
     success_window: int = 200
     trunk_ramp_fraction: float = 0.0
+    push_scale_start: float = 1.0
+    push_ramp_fraction: float = 0.0
+
+    def __post_init__(self) -> None:
+        if self.push_scale_start < 1.0:
+            raise ConfigError(f"push_scale_start must be >= 1, got {self.push_scale_start}")
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,7 @@ used (evaluation always uses 1).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import mujoco
 import numpy as np
@@ -47,6 +48,18 @@ class EnvConfig:
         other than the gripper) or ``"none"`` (only Table III's -1 collision term).
     collision_grace_s: how long such a contact must last without a break before the
         episode ends [s] (a brush does not end it).
+    push_limit: end the episode (a termination) when the object and the floor push the robot
+        harder than the legged robot can take (:func:`push_excess`): the idealised trunk cannot
+        tip, so without this limit shoves that topple the legged robot cost nothing in training.
+    push_force_n: horizontal force limit [N]: the pull the standing legged robot holds at the EE
+        under the whole-body QP (``openheart bench controller``: 40 N held); the objects need
+        at most 12 N to open (``docs/objects.md``).
+    push_cop_m: (x, y) limits [m] of the centre-of-pressure shift the environment's wrench
+        forces under the trunk, 0.6 of the Go2's foot half-spans (0.19 m, 0.14 m) as a trot's
+        margin (the 40 N pull at the EE's ~0.6 m height shifts it 0.12 m).
+    push_filter_s: time constant of the first-order filter on the wrench [s] (an impact's
+        impulse does not count, a shove does).
+    push_grace_s: how long the filtered wrench must stay over the limit [s].
     safe: SAFE settings.
     ideal: idealised tracker settings.
     """
@@ -58,6 +71,11 @@ class EnvConfig:
     near_start_m: float = 0.75
     collision_termination: str = "trunk"
     collision_grace_s: float = 0.2
+    push_limit: bool = False
+    push_force_n: float = 40.0
+    push_cop_m: tuple[float, float] = (0.12, 0.08)
+    push_filter_s: float = 0.1
+    push_grace_s: float = 0.1
     safe: SafeConfig = field(default_factory=SafeConfig)
     ideal: IdealConfig = field(default_factory=IdealConfig)
 
@@ -68,10 +86,44 @@ class EnvConfig:
             )
         if self.collision_grace_s < 0:
             raise ConfigError(f"collision_grace_s must be >= 0, got {self.collision_grace_s}")
+        if self.push_force_n <= 0 or min(self.push_cop_m) <= 0:
+            raise ConfigError(f"push limits must be > 0, got {self.push_force_n} N, {self.push_cop_m} m")
+        if self.push_filter_s < 0 or self.push_grace_s < 0:
+            raise ConfigError("push_filter_s and push_grace_s must be >= 0")
 
     @property
     def max_steps(self) -> int:
         return round(self.episode_s / self.ideal.control_dt_s)
+
+
+@lru_cache(maxsize=1)
+def robot_weight_n() -> float:
+    """Weight of the legged robot with its arm [N]."""
+    from robots.loaders import total_mass_kg
+
+    return total_mass_kg() * 9.81
+
+
+def push_excess(force: np.ndarray, moment: np.ndarray, cfg: EnvConfig, weight_n: float, scale: float = 1.0) -> float:
+    """How far the environment's wrench on the robot is past the legged robot's limits (> 1: past).
+
+    ``force`` [N] and ``moment`` [N m] act on the robot, in the trunk's yaw frame, the moment
+    about the floor point below the trunk. The floor under the feet must carry ``N = W - F_z``
+    and cancel the moment, so its centre of pressure shifts by ``(M_y / N, -M_x / N)`` from
+    below the trunk. The result is the largest of the horizontal force and the two shifts, each
+    over its limit times ``scale`` (a curriculum's loosening, >= 1); a wrench that lifts the
+    robot (``N`` below a fifth of its weight) is past the limits.
+    """
+    normal = weight_n - float(force[2])
+    if normal < 0.2 * weight_n:
+        return float("inf")
+    fx, fy = cfg.push_cop_m
+    ratios = (
+        float(np.hypot(force[0], force[1])) / cfg.push_force_n,
+        abs(float(moment[1]) / normal) / fx,
+        abs(float(moment[0]) / normal) / fy,
+    )
+    return max(ratios) / max(scale, 1e-9)
 
 
 def sample_start(cfg: EnvConfig, rng: np.random.Generator, scale: float = 1.0) -> tuple[np.ndarray, float]:
@@ -138,6 +190,30 @@ class ObjectSim:
         self.trunk_collision = trunk_coll
         return left, right, grip, coll
 
+    def environment_wrench(self) -> tuple[np.ndarray, np.ndarray]:
+        """(force (3,) [N], moment (3,) [N m]) that the object and the floor exert on the robot,
+        in the trunk's yaw frame, the moment about the floor point below the trunk."""
+        m, d = self.tracker.model, self.tracker.data
+        pos, yaw = self.tracker.base_pose()
+        origin = np.array([pos[0], pos[1], 0.0])
+        force, moment = np.zeros(3), np.zeros(3)
+        f6 = np.zeros(6)
+        for i in range(d.ncon):
+            c = d.contact[i]
+            r1, r2 = bool(self.robot_geom[c.geom1]), bool(self.robot_geom[c.geom2])
+            if r1 == r2:
+                continue
+            mujoco.mj_contactForce(m, d, i, f6)
+            # MuJoCo's contact force acts on geom2 (the normal points from geom1 to geom2).
+            f = c.frame.reshape(3, 3).T @ f6[:3]
+            if r1:
+                f = -f
+            force += f
+            moment += np.cross(c.pos - origin, f)
+        cy, sy = np.cos(yaw), np.sin(yaw)
+        rot_t = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        return rot_t @ force, rot_t @ moment
+
 
 def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
     while body > 0:
@@ -168,9 +244,13 @@ class OpeningEnv:
         self.shaping = 0.0
         self.start_scale = 1.0
         self.trunk_blend = 1.0
+        self.push_scale = 1.0
         self.sim: ObjectSim
         self.step_count = 0
         self.contact_steps = 0
+        self.push_steps = 0
+        self.push_terminated = False
+        self._wrench = np.zeros(6)
         self.stats = EpisodeStats()
         self._cmds = [np.zeros(10), np.zeros(10)]
         self._state: RobotState
@@ -190,6 +270,9 @@ class OpeningEnv:
         self.features.reset(state, self.sim.obj.handle_corners_world, self.sim.obj.panel_corners_world, self.rng)
         self.step_count = 0
         self.contact_steps = 0
+        self.push_steps = 0
+        self.push_terminated = False
+        self._wrench = np.zeros(6)
         self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
         c0 = command_vector(np.zeros(10))
         self._cmds = [c0, c0]
@@ -255,7 +338,8 @@ class OpeningEnv:
         st.max_xi = max(st.max_xi, xi)
         st.steps = self.step_count
         time_out = self.step_count >= self.cfg.max_steps
-        terminated = self._collision_ended() and not time_out
+        collided, pushed = self._collision_ended(), self._push_ended()
+        terminated = (collided or pushed) and not time_out
         info: dict[str, object] = {}
         if time_out or terminated:
             info["episode"] = {
@@ -265,6 +349,7 @@ class OpeningEnv:
                 "object": obj.name,
                 "direction": obj.opening_direction,
                 "terminated": float(terminated),
+                "push_terminated": float(pushed and terminated),
                 **{f"rew_{k}": v for k, v in st.reward_terms.items()},
             }
             obs = self.reset()
@@ -279,6 +364,20 @@ class OpeningEnv:
         self.contact_steps = self.contact_steps + 1 if hit else 0
         grace = max(1, round(self.cfg.collision_grace_s / self.cfg.ideal.control_dt_s))
         return self.contact_steps >= grace
+
+    def _push_ended(self) -> bool:
+        """Filter the environment's wrench on the robot; True once it has been past the legged
+        robot's limits for ``push_grace_s`` (only with ``push_limit``)."""
+        cfg = self.cfg
+        if not cfg.push_limit:
+            return False
+        force, moment = self.sim.environment_wrench()
+        dt = cfg.ideal.control_dt_s
+        a = min(1.0, dt / cfg.push_filter_s) if cfg.push_filter_s > 0 else 1.0
+        self._wrench += a * (np.concatenate([force, moment]) - self._wrench)
+        over = push_excess(self._wrench[:3], self._wrench[3:], cfg, robot_weight_n(), self.push_scale) > 1.0
+        self.push_steps = self.push_steps + 1 if over else 0
+        return self.push_steps >= max(1, round(cfg.push_grace_s / dt))
 
 
 class BatchEnv:
@@ -296,10 +395,13 @@ class BatchEnv:
             out.append(e.reset())
         return np.stack(out)
 
-    def set_curriculum(self, shaping: float, start_scale: float, trunk_blend: float = 1.0) -> None:
-        """lambda_t, the start-box scale and the trunk-limit blend (applied from each env's next episode)."""
+    def set_curriculum(
+        self, shaping: float, start_scale: float, trunk_blend: float = 1.0, push_scale: float = 1.0
+    ) -> None:
+        """lambda_t, the start-box scale, the trunk-limit blend (from each env's next episode) and
+        the push-limit loosening (at once)."""
         for e in self.envs:
-            e.shaping, e.start_scale, e.trunk_blend = shaping, start_scale, trunk_blend
+            e.shaping, e.start_scale, e.trunk_blend, e.push_scale = shaping, start_scale, trunk_blend, push_scale
 
     def desync(self) -> None:
         """Start each env at a random point of its first episode (spread the resets)."""

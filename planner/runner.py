@@ -92,14 +92,16 @@ class Runner:
             raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
         self.success.extend(d.get("extra", {}).get("success_history", []))
 
-    def curriculum(self) -> tuple[float, float, float]:
-        """(lambda_t = success rate, start-box scale, trunk-limit blend)."""
+    def curriculum(self) -> tuple[float, float, float, float]:
+        """(lambda_t = success rate, start-box scale, trunk-limit blend, push-limit multiplier)."""
         c = self.cfg.curriculum
         sr = float(np.mean(self.success)) if self.success else 0.0
         progress = self.iteration / max(self.cfg.max_iterations, 1)
         scale = float(np.clip(c.start_scale_min + c.success_gain * sr + c.time_gain * progress, c.start_scale_min, 1.0))
         blend = 1.0 if c.trunk_ramp_fraction <= 0 else float(min(1.0, progress / c.trunk_ramp_fraction))
-        return sr, scale, blend
+        push_ramp = 1.0 if c.push_ramp_fraction <= 0 else float(min(1.0, progress / c.push_ramp_fraction))
+        push_scale = c.push_scale_start + (1.0 - c.push_scale_start) * push_ramp
+        return sr, scale, blend, push_scale
 
     def learn(self, iterations: int, progress: bool = True) -> dict[str, float]:
         from torch.utils.tensorboard import SummaryWriter
@@ -123,8 +125,8 @@ class Runner:
                 if self.wall_s >= cfg.max_wall_s:
                     break
                 t0 = time.time()
-                sr, scale, blend = self.curriculum()
-                self.env.set_curriculum(sr, scale, blend)
+                sr, scale, blend, push_scale = self.curriculum()
+                self.env.set_curriculum(sr, scale, blend, push_scale)
                 episodes: list[dict] = []
                 err_before, err_during = [], []
                 for _ in range(cfg.num_steps_per_env):
@@ -156,6 +158,7 @@ class Runner:
                         "curriculum/lambda": sr,
                         "curriculum/start_scale": scale,
                         "curriculum/trunk_blend": blend,
+                        "curriculum/push_scale": push_scale,
                         "train/success_rate": sr,
                         "artiest/err_before_rad": float(eb.mean()) if eb.numel() else float("nan"),
                         "artiest/err_during_rad": float(ed.mean()) if ed.numel() else float("nan"),
@@ -168,6 +171,7 @@ class Runner:
                     scalars["train/episode_success"] = float(np.mean([e["success"] for e in episodes]))
                     scalars["train/open_fraction"] = float(np.mean([e["open_fraction"] for e in episodes]))
                     scalars["train/terminated"] = float(np.mean([e.get("terminated", 0.0) for e in episodes]))
+                    scalars["train/push_terminated"] = float(np.mean([e.get("push_terminated", 0.0) for e in episodes]))
                     for k in episodes[0]:
                         if k.startswith("rew_"):
                             scalars[f"reward/{k[4:]}"] = float(np.mean([e[k] for e in episodes]))
@@ -180,7 +184,11 @@ class Runner:
                 last = scalars
                 bar.update(1)
                 bar.set_postfix(
-                    sr=f"{sr:.2f}", scale=f"{scale:.2f}", trunk=f"{blend:.2f}", sps=f"{scalars['perf/steps_per_s']:.0f}"
+                    sr=f"{sr:.2f}",
+                    scale=f"{scale:.2f}",
+                    trunk=f"{blend:.2f}",
+                    push=f"{push_scale:.2f}",
+                    sps=f"{scalars['perf/steps_per_s']:.0f}",
                 )
                 if self.iteration % cfg.save_interval == 0:
                     self.save()

@@ -86,9 +86,11 @@ class VecEnv:
     def reset(self) -> np.ndarray:
         return np.concatenate(self._call("reset"))
 
-    def set_curriculum(self, shaping: float, start_scale: float, trunk_blend: float = 1.0) -> None:
+    def set_curriculum(
+        self, shaping: float, start_scale: float, trunk_blend: float = 1.0, push_scale: float = 1.0
+    ) -> None:
         n = max(self.num_workers, 1)
-        self._call("curriculum", [(shaping, start_scale, trunk_blend)] * n)
+        self._call("curriculum", [(shaping, start_scale, trunk_blend, push_scale)] * n)
 
     def desync(self) -> None:
         self._call("desync", [None] * max(self.num_workers, 1))

@@ -41,6 +41,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="tighten the idealised trunk's limits from loose to the legged robot's over this fraction of the run",
     )
+    p.add_argument(
+        "--push-limit",
+        action="store_true",
+        help="end an episode when the object or floor pushes the robot harder than the legged robot takes",
+    )
+    p.add_argument(
+        "--push-scale-start", type=float, default=1.0, help="push limits times this at the start of the run (>= 1)"
+    )
+    p.add_argument(
+        "--push-ramp-fraction",
+        type=float,
+        default=0.0,
+        help="fraction of the run over which the push limits tighten from --push-scale-start to 1",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -58,6 +72,7 @@ def _train(args: argparse.Namespace) -> int:
             safe=dataclasses.replace(base.env.safe, sampling=not args.no_sampling),
             collision_termination=args.collision_termination,
             collision_grace_s=args.collision_grace_s,
+            push_limit=args.push_limit,
         )
         cfg = dataclasses.replace(
             base,
@@ -70,7 +85,12 @@ def _train(args: argparse.Namespace) -> int:
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,
             max_iterations=args.iterations or base.max_iterations,
-            curriculum=dataclasses.replace(base.curriculum, trunk_ramp_fraction=args.trunk_ramp_fraction),
+            curriculum=dataclasses.replace(
+                base.curriculum,
+                trunk_ramp_fraction=args.trunk_ramp_fraction,
+                push_scale_start=args.push_scale_start,
+                push_ramp_fraction=args.push_ramp_fraction,
+            ),
         )
     if args.resume is not None and args.init_from is not None:
         raise SystemExit("--resume and --init-from are exclusive")

@@ -6,10 +6,12 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pytest
 
 from openheart.contracts import ObjectPerception
+from openheart.errors import ConfigError
 from planner.articulated import procedural_objects
-from planner.config import TrainConfig, load_config
+from planner.config import CurriculumConfig, TrainConfig, load_config
 from planner.policy import LearnedPlanner
 from planner.runner import Runner
 
@@ -67,3 +69,26 @@ def test_init_from_an_exported_checkpoint_starts_at_the_lowest_learning_rate(tmp
     ft = Runner(cfg, tmp_path / "ft", init_from=tmp_path / "exp" / "planner.pt")
     assert ft.alg.learning_rate == MIN_LEARNING_RATE
     assert all(pg["lr"] == MIN_LEARNING_RATE for pg in ft.alg.optimizer.param_groups)
+
+
+def test_push_limit_curriculum_tightens_to_one(tmp_path: Path, monkeypatch) -> None:
+    objs = procedural_objects("test", tmp_path / "objs")[:1]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    base = TrainConfig()
+    cfg = dataclasses.replace(
+        base,
+        num_workers=0,
+        envs_per_worker=1,
+        max_iterations=100,
+        env=dataclasses.replace(base.env, push_limit=True),
+        curriculum=CurriculumConfig(push_scale_start=4.0, push_ramp_fraction=0.5),
+    )
+    runner = Runner(cfg, tmp_path / "run")
+    scales = []
+    for it in (0, 25, 50, 90):
+        runner.iteration = it
+        scales.append(runner.curriculum()[3])
+    assert scales == [4.0, 2.5, 1.0, 1.0]
+    runner.env.close()
+    with pytest.raises(ConfigError, match="push_scale_start"):
+        CurriculumConfig(push_scale_start=0.5)
