@@ -37,6 +37,9 @@ ODOM_PERIOD_S = 0.1
 FALL_HEIGHT_M = 0.17
 REGRASP_GAP_S = 0.2
 FALL_CONTACT_WINDOW_S = 1.0
+#: Trunk tilt [rad] taken as the onset of a fall (the push measured before it, see
+#: :class:`_RobotContacts`).
+FALL_ONSET_TILT_RAD = 0.3
 _GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
 _ARM_BODIES = (
     "arm_base_link",
@@ -73,6 +76,11 @@ class EpisodeResult:
     regrasps: int = 0
     #: on a fall: "robot body>other geom" pairs in contact during the last FALL_CONTACT_WINDOW_S
     fall_contacts: list[str] = field(default_factory=list)
+    #: the largest filtered :func:`planner.env.push_excess` of the object's and the floor's
+    #: wrench on the robot (feet left out) over the episode, and over the second before the
+    #: trunk first tilted past FALL_ONSET_TILT_RAD (falls only); QP / legged low levels only
+    push_excess_max: float | None = None
+    push_excess_before_fall: float | None = None
     episode: int = 0
     seed: int = 0
     wall_s: float = 0.0
@@ -88,6 +96,8 @@ class EpisodeResult:
             "fell": self.fell,
             "regrasps": self.regrasps,
             "fall_contacts": self.fall_contacts,
+            "push_excess_max": self.push_excess_max,
+            "push_excess_before_fall": self.push_excess_before_fall,
             "wall_s": self.wall_s,
         }
 
@@ -173,13 +183,37 @@ class _RobotContacts:
             for g in range(model.ngeom)
         ]
         self.last_s: dict[str, float] = {}
+        self._model = model
+        self._base = base
+        self._f6 = np.zeros(6)
 
-    def update(self, data: mujoco.MjData) -> None:
+    def update(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
+        """Note the contacts; return the wrench (force [N], moment [N m] about the floor point
+        below the trunk, in the trunk's yaw frame) that the object and the floor exert through
+        them on the robot, as :meth:`planner.env.ObjectSim.environment_wrench` does on the
+        idealised tracker (feet, and the trunk and legs on the floor, left out)."""
+        force, moment = np.zeros(3), np.zeros(3)
+        pos = data.xpos[self._base]
+        origin = np.array([pos[0], pos[1], 0.0])
         for i in range(data.ncon):
             c = data.contact[i]
-            for a, b in ((int(c.geom1), int(c.geom2)), (int(c.geom2), int(c.geom1))):
+            for sign, (a, b) in ((-1.0, (int(c.geom1), int(c.geom2))), (1.0, (int(c.geom2), int(c.geom1)))):
                 if self.robot[a] and not self.robot[b] and not self.feet[a] and (self.limb[a] or not self.floor[b]):
                     self.last_s[f"{self.body_of[a]}>{self.label_of[b]}"] = float(data.time)
+                    # MuJoCo's contact force acts on geom2; ``sign`` turns it onto the robot's geom a.
+                    mujoco.mj_contactForce(self._model, data, i, self._f6)
+                    f = sign * (c.frame.reshape(3, 3).T @ self._f6[:3])
+                    force += f
+                    moment += np.cross(c.pos - origin, f)
+        xmat = data.xmat[self._base].reshape(3, 3)
+        yaw = float(np.arctan2(xmat[1, 0], xmat[0, 0]))
+        cy, sy = np.cos(yaw), np.sin(yaw)
+        rot_t = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        return rot_t @ force, rot_t @ moment
+
+    def tilt_rad(self, data: mujoco.MjData) -> float:
+        """Angle between the trunk's z axis and the vertical [rad]."""
+        return float(np.arccos(np.clip(data.xmat[self._base][8], -1.0, 1.0)))
 
     def since(self, t_s: float) -> list[str]:
         return sorted(k for k, v in self.last_s.items() if v >= t_s)
@@ -206,7 +240,7 @@ def run_episode(
     """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
     ``trunk_blend``: the idealised trunk's limits (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
     from planner.articulated import JointIndex, alpha_now, xi_norm
-    from planner.env import EnvConfig, sample_start
+    from planner.env import EnvConfig, push_excess, robot_weight_n, sample_start
 
     rng = np.random.default_rng(seed)
     xy, yaw = sample_start(EnvConfig(), rng, 1.0)
@@ -242,6 +276,11 @@ def run_episode(
     contact = _Contact(model, jidx.moving_body)
     if low_level != "ideal":
         robot_contacts = _RobotContacts(model, world.idx.foot_geoms, contact.moving)
+        env_cfg, weight = EnvConfig(), robot_weight_n()
+        wrench = np.zeros(6)
+        push_a = min(1.0, planner.control_dt_s / env_cfg.push_filter_s)
+        push_hist: list[tuple[float, float]] = []
+        onset_s: float | None = None
     state = get_state()
     perception = _perception(obj, state, state.stamp_s)
     planner.reset(state, perception, seed)
@@ -271,10 +310,19 @@ def run_episode(
                     jc = ctrl.step(world.robot_state(k), cmd)
                 world.apply_joint_command(jc)
                 world.step()
-            robot_contacts.update(data)
+            f_env, m_env = robot_contacts.update(data)
+            wrench += push_a * (np.concatenate([f_env, m_env]) - wrench)
+            push_hist.append((float(data.time), push_excess(wrench[:3], wrench[3:], env_cfg, weight)))
+            res.push_excess_max = max(res.push_excess_max or 0.0, push_hist[-1][1])
+            if onset_s is None and robot_contacts.tilt_rad(data) > FALL_ONSET_TILT_RAD:
+                onset_s = float(data.time)
             if world.base_height_m() < FALL_HEIGHT_M:
                 res.fell = True
                 res.fall_contacts = robot_contacts.since(float(data.time) - FALL_CONTACT_WINDOW_S)
+                t_on = float(data.time) if onset_s is None else onset_s
+                res.push_excess_before_fall = max(
+                    (x for t, x in push_hist if t_on - FALL_CONTACT_WINDOW_S <= t <= t_on), default=0.0
+                )
                 break
         in_contact, both_fingers = contact(data)
         res.regrasps = regrasp.update(both_fingers and cmd.gripper_close)
@@ -302,6 +350,22 @@ def fall_causes(results: list[EpisodeResult]) -> dict[str, int]:
         for k in pairs or {"none"}:
             out[k] = out.get(k, 0) + 1
     return dict(sorted(out.items()))
+
+
+def push_summary(results: list[EpisodeResult]) -> dict[str, Any]:
+    """Do falls follow pushes past the training push limit (``planner.env.push_excess`` > 1)?
+
+    ``falls_after_push``: falls whose second before the onset saw the limit exceeded;
+    ``pushed_episodes`` / ``pushed_without_fall``: episodes that exceeded it at all / without
+    falling. Empty on the idealised tracker (not measured there)."""
+    measured = [r for r in results if r.push_excess_max is not None]
+    if not measured:
+        return {}
+    return {
+        "falls_after_push": int(sum(r.fell and (r.push_excess_before_fall or 0.0) > 1.0 for r in measured)),
+        "pushed_episodes": int(sum((r.push_excess_max or 0.0) > 1.0 for r in measured)),
+        "pushed_without_fall": int(sum((r.push_excess_max or 0.0) > 1.0 and not r.fell for r in measured)),
+    }
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, float]:
@@ -333,6 +397,7 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "fall_causes": fall_causes(results),
         "regrasp_episodes": int(sum(r.regrasps > 0 for r in results)),
         "regrasp_successes": int(sum(r.regrasps > 0 and r.success for r in results)),
+        **push_summary(results),
         "wall_s": float(sum(r.wall_s for r in results)),
     }
 

@@ -113,3 +113,51 @@ def test_fall_causes_group_the_contacts_before_a_fall() -> None:
         "gripper>static": 1,
         "none": 1,
     }
+
+
+def test_push_summary_counts_falls_after_a_push() -> None:
+    from openheart.evaluation import push_summary
+
+    def ep(fell: bool, peak: float, before: float | None) -> EpisodeResult:
+        return EpisodeResult(
+            object="o",
+            success=False,
+            open_fraction=0.0,
+            fell=fell,
+            push_excess_max=peak,
+            push_excess_before_fall=before,
+        )
+
+    results = [ep(True, 3.0, 2.5), ep(True, 2.0, 0.4), ep(False, 1.5, None), ep(False, 0.5, None)]
+    assert push_summary(results) == {"falls_after_push": 1, "pushed_episodes": 3, "pushed_without_fall": 1}
+    assert push_summary([EpisodeResult(object="o", success=False, open_fraction=0.0)]) == {}
+
+
+def test_robot_contact_wrench_has_the_right_sign_and_lever() -> None:
+    """A 2 kg 'robot' resting on a table by its gripper, 0.2 m in front of the trunk: the table
+    pushes it up by its weight, and about the floor point below the trunk that force pitches it
+    backwards (M_y = -0.2 m x F_z)."""
+    import mujoco
+    import numpy as np
+
+    from openheart.evaluation import _RobotContacts
+
+    xml = """<mujoco><worldbody>
+      <geom name="floor" type="plane" size="2 2 .1"/>
+      <geom name="table" type="box" pos="0.2 0 0.05" size="0.1 0.1 0.05"/>
+      <body name="robot_root" pos="0 0 0.3">
+        <joint name="lift" type="slide" axis="0 0 1"/>
+        <body name="base"><geom type="box" size="0.05 0.05 0.05" mass="1" contype="0" conaffinity="0"/>
+          <body name="gripper_link" pos="0.2 0 -0.17"><geom type="sphere" size="0.03" mass="1"/></body>
+        </body>
+      </body></worldbody></mujoco>"""
+    model = mujoco.MjModel.from_xml_string(xml)
+    data = mujoco.MjData(model)
+    for _ in range(2000):
+        mujoco.mj_step(model, data)
+    rc = _RobotContacts(model, feet=np.array([], dtype=int), moving=np.zeros(model.ngeom, dtype=bool))
+    force, moment = rc.update(data)
+    assert abs(force[2] - 2 * 9.81) < 0.5
+    assert abs(force[0]) < 1e-6 and abs(force[1]) < 1e-6
+    assert abs(moment[1] + 0.2 * force[2]) < 0.05
+    assert any(k.startswith("gripper_link>static:table") for k in rc.since(0.0))
