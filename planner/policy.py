@@ -29,8 +29,40 @@ FROZEN_CHANNEL_VAR = 1e-6
 QP_BASE_VEL_LIMIT = np.array([[-0.3, -0.3, -0.8], [0.6, 0.3, 0.8]])
 
 
+class BaseVelocityEnvelope:
+    """Clip and rate-limit the base-velocity command as the idealised tracker did in training.
+
+    The policy was trained on a low level that clipped its base-velocity command to
+    ``IdealConfig.base_vel_min`` / ``base_vel_limit`` and slewed it at ``base_acc_limit``. A
+    bang-bang policy flips, say, vy from -0.3 to +0.3 m/s in one 20 ms step; the tracker turned
+    that into a 0.2 s ramp, the whole-body QP would take it as a step. Applied by the planner, the
+    same envelope holds on every low level (on the tracker it is then a no-op: the same clip and
+    the same slew from the same zero start)."""
+
+    def __init__(self, lower: np.ndarray, upper: np.ndarray, acc_limit: np.ndarray, dt_s: float) -> None:
+        self.lower, self.upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
+        self.step_max = np.asarray(acc_limit, dtype=float) * dt_s
+        self._last = np.zeros(3)
+
+    @classmethod
+    def of(cls, cfg: TrainConfig, dt_s: float) -> BaseVelocityEnvelope:
+        ideal = cfg.env.ideal
+        return cls(np.array(ideal.base_vel_min), np.array(ideal.base_vel_limit), np.array(ideal.base_acc_limit), dt_s)
+
+    def reset(self) -> None:
+        self._last = np.zeros(3)
+
+    def __call__(self, base_vel: np.ndarray) -> np.ndarray:
+        v = np.clip(np.asarray(base_vel, dtype=float), self.lower, self.upper)
+        self._last = self._last + np.clip(v - self._last, -self.step_max, self.step_max)
+        return self._last.copy()
+
+
 class LearnedPlanner:
     """PPO actor + SAFE + ArtIEst + history encoder, one command per 0.02 s.
+
+    The base-velocity command passes through the training envelope
+    (:class:`BaseVelocityEnvelope`) unless ``envelope=False``.
 
     Attributes:
         last_alpha_mix, last_alpha_ext, last_alpha_prop: (3,) latest ArtIEst estimates (base frame).
@@ -45,10 +77,13 @@ class LearnedPlanner:
         cfg: TrainConfig,
         deterministic: bool = True,
         base_vel_limit: np.ndarray | None = None,
+        envelope: bool = True,
     ) -> None:
-        """``base_vel_limit``: (3,) symmetric bound or (2, 3) lower/upper rows; ``None``: no clip."""
+        """``base_vel_limit``: (3,) symmetric bound or (2, 3) lower/upper rows, applied after the
+        envelope; ``None``: no further clip."""
         self.model = model.eval()
         self.base_vel_limit = base_vel_limit
+        self.envelope = BaseVelocityEnvelope.of(cfg, self.control_dt_s) if envelope else None
         var = model.normalizer.var.numpy()
         count = float(model.normalizer.count)
         self._frozen = (var < FROZEN_CHANNEL_VAR) if count > 0 else np.zeros_like(var, dtype=bool)
@@ -64,7 +99,11 @@ class LearnedPlanner:
 
     @classmethod
     def from_checkpoint(
-        cls, path: Path | str = DEFAULT_CHECKPOINT, deterministic: bool = True, base_vel_limit: np.ndarray | None = None
+        cls,
+        path: Path | str = DEFAULT_CHECKPOINT,
+        deterministic: bool = True,
+        base_vel_limit: np.ndarray | None = None,
+        envelope: bool = True,
     ) -> LearnedPlanner:
         path = Path(path)
         if not path.is_file():
@@ -76,12 +115,14 @@ class LearnedPlanner:
             model.load_state_dict(d["ppo"]["model"] if "ppo" in d else d["model"])
         except (KeyError, RuntimeError) as e:
             raise CheckpointError(f"{path}: does not match its config.json ({e})") from e
-        return cls(model, cfg, deterministic, base_vel_limit)
+        return cls(model, cfg, deterministic, base_vel_limit, envelope)
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         rng = np.random.default_rng(seed)
         self.features.reset(state, perception.handle_corners_world, perception.panel_corners_world, rng)
         self._seq = 0
+        if self.envelope is not None:
+            self.envelope.reset()
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
@@ -96,6 +137,10 @@ class LearnedPlanner:
         self.features.record_action(a, state)
         self._seq += 1
         cmd = action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)
+        if self.envelope is not None:
+            cmd = Command(
+                cmd.ee_pos_m, cmd.ee_quat_xyzw, self.envelope(cmd.base_vel), cmd.gripper_close, cmd.seq, cmd.stamp_s
+            )
         if self.base_vel_limit is not None:
             lim = np.asarray(self.base_vel_limit, dtype=float)
             lo, hi = (lim[0], lim[1]) if lim.ndim == 2 else (-lim, lim)

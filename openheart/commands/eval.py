@@ -26,6 +26,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="legged",
         help="--low-level ideal only: the legged robot's trunk limits, or the loose ones of the first checkpoints",
     )
+    p.add_argument(
+        "--no-envelope",
+        action="store_true",
+        help="send the learned planner's base-velocity command without its training clip and slew",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -67,9 +72,12 @@ def _eval(args: argparse.Namespace) -> int:
         LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
         # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
         limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
-        make = partial(LearnedPlanner.from_checkpoint, ckpt, base_vel_limit=limit)
+        # The training envelope (clip and slew of the base velocity) is the tight trunk's.
+        envelope = not args.no_envelope and args.trunk_limits != "loose"
+        make = partial(LearnedPlanner.from_checkpoint, ckpt, base_vel_limit=limit, envelope=envelope)
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
+        out["envelope"] = envelope
         out["checkpoint"] = str(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
