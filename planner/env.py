@@ -249,7 +249,6 @@ class OpeningEnv:
         self.step_count = 0
         self.contact_steps = 0
         self.push_steps = 0
-        self.push_terminated = False
         self._wrench = np.zeros(6)
         self.stats = EpisodeStats()
         self._cmds = [np.zeros(10), np.zeros(10)]
@@ -271,7 +270,6 @@ class OpeningEnv:
         self.step_count = 0
         self.contact_steps = 0
         self.push_steps = 0
-        self.push_terminated = False
         self._wrench = np.zeros(6)
         self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
         c0 = command_vector(np.zeros(10))

@@ -36,8 +36,9 @@ class BaseVelocityEnvelope:
     ``IdealConfig.base_vel_min`` / ``base_vel_limit`` and slewed it at ``base_acc_limit``. A
     bang-bang policy flips, say, vy from -0.3 to +0.3 m/s in one 20 ms step; the tracker turned
     that into a 0.2 s ramp, the whole-body QP would take it as a step. Applied by the planner, the
-    same envelope holds on every low level (on the tracker it is then a no-op: the same clip and
-    the same slew from the same zero start)."""
+    same envelope holds on every low level. On the tracker the tracker's own clip and slew then
+    pass the command through unchanged (same limits, same zero start); only its command lag now
+    acts after the slew instead of before."""
 
     def __init__(self, lower: np.ndarray, upper: np.ndarray, acc_limit: np.ndarray, dt_s: float) -> None:
         self.lower, self.upper = np.asarray(lower, dtype=float), np.asarray(upper, dtype=float)
