@@ -30,6 +30,7 @@ from scipy.spatial.transform import Rotation
 
 from openheart.contracts import ObjectPerception, Planner, RobotState
 from openheart.errors import ConfigError
+from openheart.world import FloorWrench
 
 SUCCESS_FRACTION = 0.33
 EPISODE_S = 15.0
@@ -185,31 +186,22 @@ class _RobotContacts:
         self.last_s: dict[str, float] = {}
         self._model = model
         self._base = base
-        self._f6 = np.zeros(6)
+        self._wrench = FloorWrench(model)
 
     def update(self, data: mujoco.MjData) -> tuple[np.ndarray, np.ndarray]:
         """Note the contacts; return the wrench (force [N], moment [N m] about the floor point
         below the trunk, in the trunk's yaw frame) that the object and the floor exert through
         them on the robot, as :meth:`planner.env.ObjectSim.environment_wrench` does on the
         idealised tracker (feet, and the trunk and legs on the floor, left out)."""
-        force, moment = np.zeros(3), np.zeros(3)
-        pos = data.xpos[self._base]
-        origin = np.array([pos[0], pos[1], 0.0])
+        xmat = data.xmat[self._base].reshape(3, 3)
+        self._wrench.start(data.xpos[self._base], float(np.arctan2(xmat[1, 0], xmat[0, 0])))
         for i in range(data.ncon):
             c = data.contact[i]
-            for sign, (a, b) in ((-1.0, (int(c.geom1), int(c.geom2))), (1.0, (int(c.geom2), int(c.geom1)))):
+            for on_1, (a, b) in ((True, (int(c.geom1), int(c.geom2))), (False, (int(c.geom2), int(c.geom1)))):
                 if self.robot[a] and not self.robot[b] and not self.feet[a] and (self.limb[a] or not self.floor[b]):
                     self.last_s[f"{self.body_of[a]}>{self.label_of[b]}"] = float(data.time)
-                    # MuJoCo's contact force acts on geom2; ``sign`` turns it onto the robot's geom a.
-                    mujoco.mj_contactForce(self._model, data, i, self._f6)
-                    f = sign * (c.frame.reshape(3, 3).T @ self._f6[:3])
-                    force += f
-                    moment += np.cross(c.pos - origin, f)
-        xmat = data.xmat[self._base].reshape(3, 3)
-        yaw = float(np.arctan2(xmat[1, 0], xmat[0, 0]))
-        cy, sy = np.cos(yaw), np.sin(yaw)
-        rot_t = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
-        return rot_t @ force, rot_t @ moment
+                    self._wrench.add(data, i, robot_is_geom1=on_1)
+        return self._wrench.result()
 
     def tilt_rad(self, data: mujoco.MjData) -> float:
         """Angle between the trunk's z axis and the vertical [rad]."""

@@ -139,6 +139,43 @@ def _is_descendant(model: mujoco.MjModel, body: int, ancestor: int) -> bool:
     return ancestor == 0
 
 
+class FloorWrench:
+    """The wrench a set of contacts exerts on the robot: force [N] and moment [N m] about the
+    floor point below the trunk, both in the trunk's yaw frame.
+
+    ``start`` at the trunk's pose, ``add`` each contact with the side the robot is on, then
+    ``result``. Used by the training tracker's push limit and by the evaluation's push record,
+    so both measure the same quantity."""
+
+    def __init__(self, model: mujoco.MjModel) -> None:
+        self._model = model
+        self._f6 = np.zeros(6)
+        self._origin = np.zeros(3)
+        self._yaw = 0.0
+        self.force, self.moment = np.zeros(3), np.zeros(3)
+
+    def start(self, base_pos: np.ndarray, yaw: float) -> None:
+        self._origin = np.array([base_pos[0], base_pos[1], 0.0])
+        self._yaw = float(yaw)
+        self.force, self.moment = np.zeros(3), np.zeros(3)
+
+    def add(self, data: mujoco.MjData, i: int, robot_is_geom1: bool) -> None:
+        """Add contact ``i``; the robot's side is its geom1 (else its geom2)."""
+        c = data.contact[i]
+        mujoco.mj_contactForce(self._model, data, i, self._f6)
+        # MuJoCo's contact force acts on geom2 (the normal points from geom1 to geom2).
+        f = c.frame.reshape(3, 3).T @ self._f6[:3]
+        if robot_is_geom1:
+            f = -f
+        self.force += f
+        self.moment += np.cross(c.pos - self._origin, f)
+
+    def result(self) -> tuple[np.ndarray, np.ndarray]:
+        cy, sy = np.cos(self._yaw), np.sin(self._yaw)
+        rot_t = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
+        return rot_t @ self.force, rot_t @ self.moment
+
+
 def quat_wxyz_to_xyzw(q: np.ndarray) -> np.ndarray:
     return np.array([q[1], q[2], q[3], q[0]])
 

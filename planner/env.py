@@ -18,6 +18,7 @@ import numpy as np
 from controllers.ideal import ArmIK, IdealConfig, IdealTracker, blend_trunk_limits
 from openheart.contracts import RobotState
 from openheart.errors import ConfigError
+from openheart.world import FloorWrench
 from planner.articulated import REVOLUTE, Articulated, JointIndex, cuboid_axes, motion_of, xi_norm
 from planner.features import FeatureBuilder
 from planner.observations import action_to_command, command_vector
@@ -149,6 +150,7 @@ class ObjectSim:
         grip_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in _GRIPPER_BODIES]
         gripper = np.isin(m.geom_bodyid, grip_ids)
         self.robot_geom = robot
+        self._wrench = FloorWrench(m)
         self.nongripper_geom = robot & ~gripper
         self.moving_geom = np.array(
             [_descends(m, int(m.geom_bodyid[g]), self.joint.moving_body) for g in range(m.ngeom)]
@@ -193,26 +195,15 @@ class ObjectSim:
     def environment_wrench(self) -> tuple[np.ndarray, np.ndarray]:
         """(force (3,) [N], moment (3,) [N m]) that the object and the floor exert on the robot,
         in the trunk's yaw frame, the moment about the floor point below the trunk."""
-        m, d = self.tracker.model, self.tracker.data
+        d = self.tracker.data
         pos, yaw = self.tracker.base_pose()
-        origin = np.array([pos[0], pos[1], 0.0])
-        force, moment = np.zeros(3), np.zeros(3)
-        f6 = np.zeros(6)
+        self._wrench.start(pos, yaw)
         for i in range(d.ncon):
             c = d.contact[i]
             r1, r2 = bool(self.robot_geom[c.geom1]), bool(self.robot_geom[c.geom2])
-            if r1 == r2:
-                continue
-            mujoco.mj_contactForce(m, d, i, f6)
-            # MuJoCo's contact force acts on geom2 (the normal points from geom1 to geom2).
-            f = c.frame.reshape(3, 3).T @ f6[:3]
-            if r1:
-                f = -f
-            force += f
-            moment += np.cross(c.pos - origin, f)
-        cy, sy = np.cos(yaw), np.sin(yaw)
-        rot_t = np.array([[cy, sy, 0.0], [-sy, cy, 0.0], [0.0, 0.0, 1.0]])
-        return rot_t @ force, rot_t @ moment
+            if r1 != r2:
+                self._wrench.add(d, i, robot_is_geom1=r1)
+        return self._wrench.result()
 
 
 def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:

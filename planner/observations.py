@@ -22,6 +22,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, RobotState
 from planner.rotations import quat_to_matrix, rotvec_to_quat
@@ -50,6 +51,22 @@ def action_to_command(action: np.ndarray, seq: int = 0, stamp_s: float = 0.0) ->
         seq=seq,
         stamp_s=stamp_s,
     )
+
+
+def command_to_action(cmd: Command) -> tuple[np.ndarray, bool]:
+    """The action (10,) that :func:`action_to_command` maps to ``cmd``, clipped to [-1, 1], and
+    whether the clip changed it (the command lies outside the action's range)."""
+    rotvec = Rotation.from_quat(np.asarray(cmd.ee_quat_xyzw, dtype=float)).as_rotvec()
+    a = np.concatenate(
+        [
+            (np.asarray(cmd.ee_pos_m, dtype=float) - np.asarray(DEFAULT_EE_POS_M)) / EE_POS_SCALE_M,
+            rotvec / EE_ROT_SCALE_RAD,
+            np.asarray(cmd.base_vel, dtype=float) / BASE_VEL_SCALE,
+            [1.0 if cmd.gripper_close else -1.0],
+        ]
+    )
+    clipped = np.clip(a, -1.0, 1.0)
+    return clipped, bool(np.any(np.abs(a) > 1.0 + 1e-9))
 
 
 def command_vector(action: np.ndarray) -> np.ndarray:

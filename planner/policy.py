@@ -126,18 +126,29 @@ class LearnedPlanner:
             self.envelope.reset()
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        obs = self.observation(state, perception)
+        return self.send(self.decide(obs), state)
+
+    def observation(self, state: RobotState, perception: ObjectPerception) -> np.ndarray:
+        """This step's flat observation, with the frozen channels held at their training mean."""
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
-        obs = np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
+        return np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
+
+    def decide(self, obs: np.ndarray) -> np.ndarray:
+        """The policy's action (10,) for ``obs``; updates the ArtIEst readouts."""
         with torch.no_grad():
             action, art = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
-        a = action[0].numpy().astype(float)
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
         self.last_alpha_ext = art.alpha_ext[0].numpy().astype(float)
         self.last_alpha_prop = art.alpha_prop[0].numpy().astype(float)
         self.last_gamma = float(art.gamma[0, 0])
-        self.features.record_action(a, state)
+        return action[0].numpy().astype(float)
+
+    def send(self, action: np.ndarray, state: RobotState) -> Command:
+        """Record ``action`` as the one taken and turn it into the command, through the envelope."""
+        self.features.record_action(action, state)
         self._seq += 1
-        cmd = action_to_command(a, seq=self._seq, stamp_s=state.stamp_s)
+        cmd = action_to_command(action, seq=self._seq, stamp_s=state.stamp_s)
         if self.envelope is not None:
             cmd = Command(
                 cmd.ee_pos_m, cmd.ee_quat_xyzw, self.envelope(cmd.base_vel), cmd.gripper_close, cmd.seq, cmd.stamp_s

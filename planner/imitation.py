@@ -1,0 +1,298 @@
+"""Kickstart the actor by imitating the scripted planner (DAgger), on any low level.
+
+The scripted planner (:mod:`planner.scripted`) opens about half the test objects on the full
+stack from the same perception the learned planner gets; the PPO actor opens a fifth. This
+step fits the actor to the scripted planner's commands on the states the actor itself visits
+(DAgger, Ross et al. 2011):
+
+1. run episodes where, per episode, the scripted planner (probability ``beta``) or the current
+   actor drives; every step records the actor's input and the scripted planner's command,
+   mapped to the action space (:func:`planner.observations.command_to_action`);
+2. fit the actor's mean to the pooled labels (MSE, Adam), with the normaliser, the history
+   encoder and ArtIEst held fixed, so the actor's input is computed as at deployment;
+3. repeat with the refitted actor, pooling all rounds.
+
+Only the actor changes; its input comes from the same :class:`planner.policy.LearnedPlanner`
+pipeline (SAFE, history, ArtIEst, base-velocity envelope) that deployment uses. The result is
+a start for PPO (``openheart train --init-from``), not a replacement for it: the scripted
+planner pulls straight back and does not follow a door's arc.
+
+``python -m planner.imitation --init planner/checkpoints/planner.pt --out-dir runs/dagger
+--rounds ideal:1.0:4 ideal:0.5:4 qp:0.5:1``
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing as mp
+import shutil
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.errors import ConfigError
+from planner.observations import command_to_action
+from planner.policy import LearnedPlanner
+from planner.scripted import ScriptedPlanner
+
+
+class DaggerPlanner:
+    """A :class:`openheart.contracts.Planner` that records (actor input, scripted action) pairs.
+
+    Either the scripted planner or the actor drives a whole episode; the actor's features are
+    updated with the action actually sent either way, so its inputs are those it would see.
+    """
+
+    control_dt_s = 0.02
+
+    def __init__(self, student: LearnedPlanner, beta: float) -> None:
+        if not 0.0 <= beta <= 1.0:
+            raise ConfigError(f"beta must lie in [0, 1], got {beta}")
+        self.student, self.expert, self.beta = student, ScriptedPlanner("handle"), beta
+        self.expert_drives = True
+        self.inputs: list[np.ndarray] = []
+        self.labels: list[np.ndarray] = []
+        self.clipped = 0
+
+    @property
+    def last_alpha_mix(self) -> np.ndarray:
+        return self.student.last_alpha_mix
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        self.student.reset(state, perception, seed)
+        self.expert.reset(state, perception, seed)
+        self.expert_drives = bool(np.random.default_rng(seed + 7).random() < self.beta)
+        self.inputs, self.labels, self.clipped = [], [], 0
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        obs = self.student.observation(state, perception)
+        label, clipped = command_to_action(self.expert.act(state, perception))
+        own = self.student.decide(obs)
+        with torch.no_grad():
+            actor_in, _, _, _ = self.student.model.features(torch.from_numpy(obs)[None])
+        self.inputs.append(actor_in[0].numpy())
+        self.labels.append(label.astype(np.float32))
+        self.clipped += int(clipped)
+        return self.student.send(label if self.expert_drives else own, state)
+
+
+@dataclass
+class Round:
+    """One DAgger round: ``episodes`` per training object on ``low_level`` with mixing ``beta``."""
+
+    low_level: str
+    beta: float
+    episodes: int
+
+    @classmethod
+    def parse(cls, text: str) -> Round:
+        try:
+            low, beta, eps = text.split(":")
+            r = cls(low, float(beta), int(eps))
+        except ValueError as e:
+            raise ConfigError(f"round {text!r}: expected LOW_LEVEL:BETA:EPISODES, e.g. ideal:0.5:4") from e
+        if r.low_level not in ("ideal", "qp") or not 0 <= r.beta <= 1 or r.episodes < 1:
+            raise ConfigError(f"round {text!r}: low level ideal|qp, beta in [0, 1], episodes >= 1")
+        return r
+
+
+@dataclass
+class EpisodeData:
+    object: str
+    seed: int
+    expert_drives: bool
+    success: bool
+    fell: bool
+    open_fraction: float
+    clipped: int
+    inputs: np.ndarray = field(repr=False)
+    labels: np.ndarray = field(repr=False)
+
+
+_w: dict[str, Any] = {}
+
+
+def _init(checkpoint: str, beta: float, split: str) -> None:
+    from planner.articulated import list_objects
+
+    torch.set_num_threads(1)
+    _w.update(planner=DaggerPlanner(LearnedPlanner.from_checkpoint(checkpoint), beta), objs=list_objects(split))
+
+
+def _episode(job: tuple[int, int, str]) -> EpisodeData:
+    from openheart.evaluation import run_episode
+
+    i, seed, low_level = job
+    p: DaggerPlanner = _w["planner"]
+    obj = _w["objs"][i]
+    res = run_episode(obj, p, low_level, seed)
+    return EpisodeData(
+        obj.name,
+        seed,
+        p.expert_drives,
+        res.success,
+        res.fell,
+        res.open_fraction,
+        p.clipped,
+        np.stack(p.inputs),
+        np.stack(p.labels),
+    )
+
+
+def collect(checkpoint: Path, rnd: Round, split: str, seed: int, workers: int) -> list[EpisodeData]:
+    """Run one round's episodes in ``workers`` processes."""
+    from tqdm import tqdm
+
+    from planner.articulated import list_objects
+
+    n_obj = len(list_objects(split))
+    jobs = [(i, seed * 100003 + i * 101 + e, rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
+    out: list[EpisodeData] = []
+    bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
+    with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split)) as pool:
+        for d in pool.imap_unordered(_episode, jobs):
+            out.append(d)
+            bar.update(1)
+            bar.set_postfix(success=f"{np.mean([x.success for x in out]):.2f}")
+    bar.close()
+    return out
+
+
+def fit_actor(
+    actor: torch.nn.Module,
+    inputs: torch.Tensor,
+    labels: torch.Tensor,
+    epochs: int,
+    lr: float,
+    seed: int,
+    batch: int = 2048,
+) -> dict[str, float]:
+    """Fit ``actor`` (input -> action mean) to ``labels`` by MSE; returns train and held-out loss."""
+    g = torch.Generator().manual_seed(seed)
+    n = len(inputs)
+    perm = torch.randperm(n, generator=g)
+    n_val = max(1, n // 20)
+    val, tr = perm[:n_val], perm[n_val:]
+    opt = torch.optim.Adam(actor.parameters(), lr=lr)
+    loss_tr = float("nan")
+    for _ in range(epochs):
+        order = tr[torch.randperm(len(tr), generator=g)]
+        total = 0.0
+        for k in range(0, len(order), batch):
+            idx = order[k : k + batch]
+            loss = torch.nn.functional.mse_loss(actor(inputs[idx]), labels[idx])
+            opt.zero_grad()
+            loss.backward()
+            opt.step()
+            total += float(loss.detach()) * len(idx)
+        loss_tr = total / len(order)
+    with torch.no_grad():
+        loss_val = float(torch.nn.functional.mse_loss(actor(inputs[val]), labels[val]))
+    return {"loss_train": loss_tr, "loss_val": loss_val}
+
+
+def save_student(model: torch.nn.Module, config_json: Path, dst: Path) -> None:
+    dst.parent.mkdir(parents=True, exist_ok=True)
+    torch.save({"model": model.state_dict(), "iteration": 0}, dst)
+    if config_json.resolve() != (dst.parent / "config.json").resolve():
+        shutil.copyfile(config_json, dst.parent / "config.json")
+
+
+def run(
+    init: Path,
+    out_dir: Path,
+    rounds: list[Round],
+    split: str = "train",
+    seed: int = 0,
+    workers: int = 2,
+    epochs: int = 30,
+    lr: float = 1e-3,
+    action_std: float | None = None,
+) -> dict[str, Any]:
+    """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``."""
+    torch.manual_seed(seed)
+    t0 = time.time()
+    student = LearnedPlanner.from_checkpoint(init)
+    model = student.model
+    config_json = init.parent / "config.json"
+    ckpt = out_dir / "round_0" / "student.pt"
+    save_student(model, config_json, ckpt)
+    pool_x: list[np.ndarray] = []
+    pool_y: list[np.ndarray] = []
+    report: dict[str, Any] = {"init": str(init), "seed": seed, "rounds": []}
+    for k, rnd in enumerate(rounds):
+        data = collect(ckpt, rnd, split, seed + k, workers)
+        pool_x += [d.inputs for d in data]
+        pool_y += [d.labels for d in data]
+        x = torch.from_numpy(np.concatenate(pool_x))
+        y = torch.from_numpy(np.concatenate(pool_y))
+        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k)
+        if action_std is not None:
+            with torch.no_grad():
+                model.log_std.fill_(float(np.log(action_std)))
+        ckpt = out_dir / f"round_{k + 1}" / "student.pt"
+        save_student(model, config_json, ckpt)
+
+        def rate(ds: list[EpisodeData], key: str) -> float | None:
+            return float(np.mean([getattr(d, key) for d in ds])) if ds else None
+
+        by_expert = [d for d in data if d.expert_drives]
+        by_student = [d for d in data if not d.expert_drives]
+        entry = {
+            "round": k + 1,
+            "low_level": rnd.low_level,
+            "beta": rnd.beta,
+            "episodes": len(data),
+            "samples_pooled": len(x),
+            "clipped_label_fraction": float(sum(d.clipped for d in data) / max(1, sum(len(d.labels) for d in data))),
+            "expert_episodes": len(by_expert),
+            "expert_success": rate(by_expert, "success"),
+            "expert_falls": int(sum(d.fell for d in by_expert)),
+            "student_episodes": len(by_student),
+            "student_success": rate(by_student, "success"),
+            "student_falls": int(sum(d.fell for d in by_student)),
+            **fit,
+            "wall_s": time.time() - t0,
+            "checkpoint": str(ckpt),
+        }
+        report["rounds"].append(entry)
+        print(json.dumps(entry), flush=True)
+        (out_dir / "dagger.json").write_text(json.dumps(report, indent=2))
+    report["wall_s"] = time.time() - t0
+    (out_dir / "dagger.json").write_text(json.dumps(report, indent=2))
+    return report
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--init", type=Path, default=Path("planner/checkpoints/planner.pt"))
+    p.add_argument("--out-dir", type=Path, required=True)
+    p.add_argument("--rounds", nargs="+", default=["ideal:1.0:4", "ideal:0.5:4"], help="LOW_LEVEL:BETA:EPISODES")
+    p.add_argument("--split", default="train")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--workers", type=int, default=2)
+    p.add_argument("--epochs", type=int, default=30)
+    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
+    a = p.parse_args(argv)
+    run(
+        a.init,
+        a.out_dir,
+        [Round.parse(r) for r in a.rounds],
+        a.split,
+        a.seed,
+        a.workers,
+        a.epochs,
+        a.lr,
+        a.action_std,
+    )
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,75 @@
+"""DAgger kickstart: the command <-> action map, the recording planner, the actor fit."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from openheart.contracts import DEFAULT_EE_POS_M, Command
+from openheart.errors import ConfigError
+from planner.imitation import DaggerPlanner, Round, fit_actor
+from planner.observations import action_to_command, command_to_action
+from planner.policy import LearnedPlanner
+from planner.rotations import rotvec_to_quat
+
+
+def test_command_to_action_inverts_action_to_command():
+    a = np.array([0.2, -0.5, 0.9, 0.3, -0.7, 0.1, 0.5, -0.4, 0.8, 1.0])
+    back, clipped = command_to_action(action_to_command(a))
+    assert not clipped
+    np.testing.assert_allclose(back, a, atol=1e-9)
+
+
+def test_command_to_action_by_hand_and_clip():
+    # EE 0.35 m ahead of nominal is +1 on x; vx 0.4 m/s is 0.5 of 0.8; yaw 0.8 rad about z is 1.0 of 0.8.
+    p = np.array(DEFAULT_EE_POS_M) + np.array([0.35, 0.0, -0.07])
+    c = Command(p, rotvec_to_quat(np.array([0.0, 0.0, 0.8])), np.array([0.4, 0.0, -0.25]), False)
+    a, clipped = command_to_action(c)
+    np.testing.assert_allclose(a, [1.0, 0.0, -0.2, 0.0, 0.0, 1.0, 0.5, 0.0, -0.25, -1.0], atol=1e-9)
+    assert not clipped
+    far = Command(np.array(DEFAULT_EE_POS_M) + np.array([0.7, 0.0, 0.0]), c.ee_quat_xyzw, c.base_vel, True)
+    a, clipped = command_to_action(far)
+    assert clipped and a[0] == 1.0 and a[9] == 1.0
+
+
+def test_round_parse():
+    assert Round.parse("qp:0.5:2") == Round("qp", 0.5, 2)
+    for bad in ("qp:0.5", "sim:0.5:2", "ideal:1.5:2", "ideal:0.5:0", "ideal:x:2"):
+        with pytest.raises(ConfigError):
+            Round.parse(bad)
+
+
+def test_fit_actor_learns_a_linear_map():
+    torch.manual_seed(0)
+    x = torch.randn(4000, 8)
+    w = torch.randn(8, 3)
+    y = torch.tanh(x @ w * 0.3)
+    actor = torch.nn.Sequential(torch.nn.Linear(8, 64), torch.nn.ELU(), torch.nn.Linear(64, 3))
+    with torch.no_grad():
+        before = float(torch.nn.functional.mse_loss(actor(x), y))
+    out = fit_actor(actor, x, y, epochs=40, lr=3e-3, seed=0, batch=256)
+    assert out["loss_val"] < 0.1 * before
+    assert out["loss_val"] < 0.01
+
+
+def test_dagger_planner_records_scripted_labels_on_the_tracker():
+    from openheart.evaluation import run_episode
+    from planner.articulated import list_objects
+
+    obj = list_objects("train")[0]
+    p = DaggerPlanner(LearnedPlanner.from_checkpoint(), beta=1.0)
+    run_episode(obj, p, "ideal", seed=3, episode_s=1.0)
+    assert p.expert_drives
+    x, y = np.stack(p.inputs), np.stack(p.labels)
+    assert x.shape == (50, p.student.model.actor_dim) and y.shape == (50, 10)
+    assert np.all(np.abs(y) <= 1.0)
+    # The scripted planner walks first: gripper open, EE at its nominal pose, the base moving.
+    assert np.all(y[:, 9] == -1.0)
+    np.testing.assert_allclose(y[:, 0:6], 0.0, atol=1e-9)
+    assert np.abs(y[:, 6:9]).max() > 0.1
+    # The actor's features were fed the scripted action, which it then sees as its previous one.
+    np.testing.assert_allclose(p.student.features.prev_action, y[-1], atol=1e-6)
+
+    with pytest.raises(ConfigError):
+        DaggerPlanner(p.student, beta=1.5)
