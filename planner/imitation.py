@@ -17,6 +17,12 @@ pipeline (SAFE, history, ArtIEst, base-velocity envelope) that deployment uses. 
 a start for PPO (``openheart train --init-from``), not a replacement for it: the scripted
 planner pulls straight back and does not follow a door's arc.
 
+Measured so far (docs/planner.md, "Imitating the scripted planner"): the fitted actor does not
+come near its teacher (0.00-0.06 success where the scripted planner gets 0.36 on the tracker),
+because the scripted command follows a phase clock the actor cannot observe, or, with
+``follow_sent``, is the previous command plus a step smaller than the fitting error. No
+checkpoint from it is committed.
+
 ``python -m planner.imitation --init planner/checkpoints/planner.pt --out-dir runs/dagger
 --rounds ideal:1.0:4 ideal:0.5:4 qp:0.5:1``
 """
@@ -37,7 +43,7 @@ import torch
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
-from planner.observations import command_to_action
+from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
 
@@ -47,6 +53,9 @@ class DaggerPlanner:
 
     Either the scripted planner or the actor drives a whole episode; the actor's features are
     updated with the action actually sent either way, so its inputs are those it would see.
+    When the actor drives, the scripted planner carries on from the EE target the actor sent
+    (:meth:`ScriptedPlanner.follow_sent`), so each label is a step from what the actor did
+    rather than a point on a trajectory it cannot see.
     """
 
     control_dt_s = 0.02
@@ -72,6 +81,8 @@ class DaggerPlanner:
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.student.observation(state, perception)
+        if not self.expert_drives:
+            self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
         label, clipped = command_to_action(self.expert.act(state, perception))
         own = self.student.decide(obs)
         with torch.no_grad():

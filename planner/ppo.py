@@ -39,6 +39,17 @@ class PPOConfig:
     desired_kl: float = 0.01
     artiest_learning_rate: float = 5e-4
     vae_loss_coef: float = 1.0
+    #: Penalty on action means beyond +-``action_mean_bound`` (rl_games' ``bounds_loss_coef``).
+    #: The environment clips actions to [-1, 1]; a Gaussian mean that drifts past the clip gets
+    #: no gradient from the surrogate (every sample clips to the same action), so without it the
+    #: means wander off and the policy turns bang-bang. Not in rsl_rl (added here).
+    bounds_loss_coef: float = 0.1
+    action_mean_bound: float = 1.1
+
+
+def bounds_loss(mean: torch.Tensor, bound: float) -> torch.Tensor:
+    """Sum over action dims of the squared excess of ``|mean|`` over ``bound``, batch-averaged."""
+    return ((mean - bound).clamp(min=0.0) ** 2 + (-bound - mean).clamp(min=0.0) ** 2).sum(-1).mean()
 
 
 @dataclass
@@ -229,7 +240,14 @@ class PPO:
             value_loss = torch.max((values - b.returns) ** 2, (v_clipped - b.returns) ** 2).mean()
             hist = g["history"]
             vae_loss, vae_logs = m.vae.loss(hist, hist[..., -PROPRIO_DIM:], m.cfg.vae_beta)
-            loss = surrogate + c.value_loss_coef * value_loss - c.entropy_coef * entropy + c.vae_loss_coef * vae_loss
+            bounds = bounds_loss(dist.mean, c.action_mean_bound)
+            loss = (
+                surrogate
+                + c.value_loss_coef * value_loss
+                - c.entropy_coef * entropy
+                + c.vae_loss_coef * vae_loss
+                + c.bounds_loss_coef * bounds
+            )
             a_loss, a_logs = artiest_loss(art, g["raw_alpha_gt"], g["raw_opening_mask"].squeeze(-1), m.artiest.mode)
             self.optimizer.zero_grad()
             self.artiest_optimizer.zero_grad()
@@ -243,6 +261,8 @@ class PPO:
                 "value": value_loss.detach(),
                 "entropy": entropy.detach(),
                 "vae": vae_loss.detach(),
+                "bounds": bounds.detach(),
+                "mean_out_of_bounds": (dist.mean.detach().abs() > 1.0).float().mean(),
                 "artiest": a_loss.detach(),
                 "kl": kl,
                 **vae_logs,

@@ -178,6 +178,15 @@ class ScriptedPlanner:
             start = Phase.WALK
         self._p = _Progress(phase=start, ee_world=self._world_from_heading(perception, np.array(DEFAULT_EE_POS_M)))
 
+    def follow_sent(self, perception: ObjectPerception, ee_pos_heading: np.ndarray) -> None:
+        """Carry on from the EE target that was actually sent (heading frame) instead of its own.
+
+        When another planner drives (DAgger), the scripted command then depends on what was
+        sent, which that planner sees as its previous command, rather than on a trajectory
+        only this planner knows."""
+        if self.handle is not None and self._p.phase not in (Phase.STAND, Phase.REACH, Phase.WALK):
+            self._p.ee_world = self._world_from_heading(perception, np.asarray(ee_pos_heading, dtype=float))
+
     # -- frames -------------------------------------------------------------------------------------
     @staticmethod
     def _heading(perception: ObjectPerception) -> tuple[np.ndarray, np.ndarray]:

@@ -55,6 +55,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="fraction of the run over which the push limits tighten from --push-scale-start to 1",
     )
+    p.add_argument(
+        "--bounds-loss-coef",
+        type=float,
+        default=None,
+        help="weight of the penalty on action means beyond +-1.1 (default: the config's, 0.1; 0 turns it off)",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -85,6 +91,9 @@ def _train(args: argparse.Namespace) -> int:
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,
             max_iterations=args.iterations or base.max_iterations,
+            ppo=base.ppo
+            if args.bounds_loss_coef is None
+            else dataclasses.replace(base.ppo, bounds_loss_coef=args.bounds_loss_coef),
             curriculum=dataclasses.replace(
                 base.curriculum,
                 trunk_ramp_fraction=args.trunk_ramp_fraction,

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 import torch
 
 from planner.networks import ArtIEst, ArtiestOut, ModelConfig, artiest_loss, direction_error_rad
@@ -69,3 +70,29 @@ def test_ablation_variants() -> None:
 def test_direction_error() -> None:
     e = direction_error_rad(torch.tensor([[1.0, 0, 0], [0, 2.0, 0]]), torch.tensor([[1.0, 0, 0], [1.0, 0, 0]]))
     torch.testing.assert_close(e, torch.tensor([0.0, math.pi / 2]))
+
+
+def test_bounds_loss_by_hand() -> None:
+    from planner.ppo import bounds_loss
+
+    mean = torch.tensor([[0.5, -1.0, 1.6, -3.1], [1.1, -1.1, 0.0, 2.1]])
+    # Row 1: (1.6 - 1.1)^2 + (3.1 - 1.1)^2 = 0.25 + 4.0; row 2: (2.1 - 1.1)^2 = 1.0; mean 2.625.
+    assert float(bounds_loss(mean, 1.1)) == pytest.approx(2.625)
+    assert float(bounds_loss(torch.zeros(3, 10), 1.1)) == 0.0
+
+
+def test_bounds_loss_pulls_a_drifted_mean_back_inside() -> None:
+    from planner.ppo import bounds_loss
+
+    torch.manual_seed(0)
+    net = torch.nn.Linear(4, 2)
+    with torch.no_grad():
+        net.bias.copy_(torch.tensor([-4.0, 3.0]))  # both means far beyond the clip, as a drifted policy's
+    x = torch.randn(256, 4)
+    opt = torch.optim.Adam(net.parameters(), lr=0.05)
+    for _ in range(200):
+        loss = bounds_loss(net(x), 1.1)
+        opt.zero_grad()
+        loss.backward()
+        opt.step()
+    assert net(x).abs().max() < 1.3

@@ -116,3 +116,24 @@ def test_the_phases_run_in_order_with_bounded_smooth_commands() -> None:
     expected = centre - np.array([*at_goal, 0.33]) + cfg.pull_m * np.array([-1.0, 0.0, 0.0])
     assert prev is not None
     np.testing.assert_allclose(prev, expected, atol=1e-9)
+
+
+def test_follow_sent_carries_on_from_the_sent_target() -> None:
+    cfg = ScriptedConfig()
+    centre = VERTICAL_BAR.mean(axis=0)
+    at_goal = (centre[0] - cfg.standoff_m, centre[1])
+    p = _perception(VERTICAL_BAR, base_xy=at_goal)
+    planner = ScriptedPlanner("handle", cfg)
+    planner.reset(_state(p), p, 0)
+    planner.act(_state(p), p)
+    assert planner.phase == Phase.PRE_GRASP
+    own = planner.act(_state(p, 0.02), p).ee_pos_m
+    sent = np.array(DEFAULT_EE_POS_M) + np.array([0.0, 0.0, -0.1])  # another planner sent this instead
+    planner.follow_sent(p, sent)
+    c = planner.act(_state(p, 0.04), p)
+    # One bounded step from the sent point toward the pre-grasp point, not from its own target.
+    step = c.ee_pos_m - sent
+    assert np.linalg.norm(step) == pytest.approx(cfg.ee_speed_mps * 0.02)
+    goal = centre + cfg.pre_grasp_m * np.array([-1.0, 0.0, 0.0]) - np.array([*at_goal, 0.33])
+    np.testing.assert_allclose(step / np.linalg.norm(step), (goal - sent) / np.linalg.norm(goal - sent), atol=1e-9)
+    assert np.linalg.norm(c.ee_pos_m - own) > 0.05
