@@ -184,7 +184,6 @@ class _RobotContacts:
             for g in range(model.ngeom)
         ]
         self.last_s: dict[str, float] = {}
-        self._model = model
         self._base = base
         self._wrench = FloorWrench(model)
 

@@ -41,8 +41,8 @@ class PPOConfig:
     vae_loss_coef: float = 1.0
     #: Penalty on action means beyond +-``action_mean_bound`` (rl_games' ``bounds_loss_coef``).
     #: The environment clips actions to [-1, 1]; a Gaussian mean that drifts past the clip gets
-    #: no gradient from the surrogate (every sample clips to the same action), so without it the
-    #: means wander off and the policy turns bang-bang. Not in rsl_rl (added here).
+    #: no gradient from the surrogate (every sample clips to the same action), so nothing brings
+    #: it back (docs/planner.md, Stage 6). Not in rsl_rl (added here).
     bounds_loss_coef: float = 0.1
     action_mean_bound: float = 1.1
 
