@@ -85,9 +85,7 @@ class DaggerPlanner:
             self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
         label, clipped = command_to_action(self.expert.act(state, perception))
         own = self.student.decide(obs)
-        with torch.no_grad():
-            actor_in, _, _, _ = self.student.model.features(torch.from_numpy(obs)[None])
-        self.inputs.append(actor_in[0].numpy())
+        self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
         self.clipped += int(clipped)
         return self.student.send(label if self.expert_drives else own, state)
@@ -208,6 +206,10 @@ def fit_actor(
     return {"loss_train": loss_tr, "loss_val": loss_val}
 
 
+def _rate(ds: list[EpisodeData], key: str) -> float | None:
+    return float(np.mean([getattr(d, key) for d in ds])) if ds else None
+
+
 def save_student(model: torch.nn.Module, config_json: Path, dst: Path) -> None:
     dst.parent.mkdir(parents=True, exist_ok=True)
     torch.save({"model": model.state_dict(), "iteration": 0}, dst)
@@ -250,9 +252,6 @@ def run(
         ckpt = out_dir / f"round_{k + 1}" / "student.pt"
         save_student(model, config_json, ckpt)
 
-        def rate(ds: list[EpisodeData], key: str) -> float | None:
-            return float(np.mean([getattr(d, key) for d in ds])) if ds else None
-
         by_expert = [d for d in data if d.expert_drives]
         by_student = [d for d in data if not d.expert_drives]
         entry = {
@@ -263,10 +262,10 @@ def run(
             "samples_pooled": len(x),
             "clipped_label_fraction": float(sum(d.clipped for d in data) / max(1, sum(len(d.labels) for d in data))),
             "expert_episodes": len(by_expert),
-            "expert_success": rate(by_expert, "success"),
+            "expert_success": _rate(by_expert, "success"),
             "expert_falls": int(sum(d.fell for d in by_expert)),
             "student_episodes": len(by_student),
-            "student_success": rate(by_student, "success"),
+            "student_success": _rate(by_student, "success"),
             "student_falls": int(sum(d.fell for d in by_student)),
             **fit,
             "wall_s": time.time() - t0,

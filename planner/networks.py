@@ -204,7 +204,8 @@ class PlannerModel(nn.Module):
         return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
 
     @torch.no_grad()
-    def act(self, obs: torch.Tensor, deterministic: bool = False) -> tuple[torch.Tensor, ArtiestOut]:
+    def act(self, obs: torch.Tensor, deterministic: bool = False) -> tuple[torch.Tensor, ArtiestOut, torch.Tensor]:
+        """(action, ArtIEst outputs, the actor's input)."""
         actor_in, _, art, _ = self.features(obs)
         dist = self.distribution(actor_in)
-        return (dist.mean if deterministic else dist.sample()), art
+        return (dist.mean if deterministic else dist.sample()), art, actor_in

@@ -97,6 +97,7 @@ class LearnedPlanner:
         self.last_alpha_ext = np.zeros(3)
         self.last_alpha_prop = np.zeros(3)
         self.last_gamma = 0.0
+        self.last_actor_in = np.zeros(model.actor_dim, dtype=np.float32)
 
     @classmethod
     def from_checkpoint(
@@ -135,9 +136,11 @@ class LearnedPlanner:
         return np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
 
     def decide(self, obs: np.ndarray) -> np.ndarray:
-        """The policy's action (10,) for ``obs``; updates the ArtIEst readouts."""
+        """The policy's action (10,) for ``obs``; updates the ArtIEst readouts and
+        ``last_actor_in`` (the actor's input for it)."""
         with torch.no_grad():
-            action, art = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
+            action, art, actor_in = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
+        self.last_actor_in = actor_in[0].numpy()
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
         self.last_alpha_ext = art.alpha_ext[0].numpy().astype(float)
         self.last_alpha_prop = art.alpha_prop[0].numpy().astype(float)
