@@ -403,8 +403,11 @@ def _objects(cfg: EvalConfig) -> list[Any]:
     return objs
 
 
-def _episode_seed(cfg: EvalConfig, obj_index: int, episode: int) -> int:
-    return cfg.seed * 100003 + obj_index * 101 + episode
+def episode_seed(split_seed: int, obj_index: int, episode: int) -> int:
+    """The seed of one episode: a function of (split seed, object index, episode) only, so the
+    result does not depend on the number of workers, and two checkpoints evaluated with the same
+    seed see the same episodes (paired comparisons)."""
+    return split_seed * 100003 + obj_index * 101 + episode
 
 
 _worker: dict[str, Any] = {}
@@ -424,7 +427,7 @@ def _worker_run(job: tuple[int, int]) -> EpisodeResult:
 
 
 def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> EpisodeResult:
-    seed = _episode_seed(cfg, i, e)
+    seed = episode_seed(cfg.seed, i, e)
     res = run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend)
     res.episode, res.seed = e, seed
     return res

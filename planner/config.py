@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import logging
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -89,7 +90,24 @@ def _build(cls: type, d: dict[str, Any]) -> Any:
     return cls(**kwargs)
 
 
+#: Options whose default changed after runs were saved: a config written before the option
+#: existed gets the value the code of its time behaved as, not today's default, so resuming an
+#: old run continues the run it was. (section, key) -> value that reproduces the old behaviour.
+LEGACY_VALUES: dict[tuple[str, str], Any] = {
+    ("ppo", "bounds_loss_coef"): 0.0,
+}
+
+_log = logging.getLogger(__name__)
+
+
 def from_dict(d: dict[str, Any]) -> TrainConfig:
+    d = dict(d)
+    for (section, key), value in LEGACY_VALUES.items():
+        sub = d.get(section)
+        if isinstance(sub, dict) and key not in sub:
+            d[section] = sub = dict(sub)
+            sub[key] = value
+            _log.warning("config predates %s.%s: using %r, the behaviour it was saved with", section, key, value)
     return _build(TrainConfig, d)
 
 

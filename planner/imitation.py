@@ -158,10 +158,11 @@ def collect(checkpoint: Path, rnd: Round, split: str, seed: int, workers: int) -
     """Run one round's episodes in ``workers`` processes."""
     from tqdm import tqdm
 
+    from openheart.evaluation import episode_seed
     from planner.articulated import list_objects
 
     n_obj = len(list_objects(split))
-    jobs = [(i, seed * 100003 + i * 101 + e, rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
+    jobs = [(i, episode_seed(seed, i, e), rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
     with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split)) as pool:

@@ -265,6 +265,10 @@ class PPO:
                 "mean_out_of_bounds": (dist.mean.detach().abs() > 1.0).float().mean(),
                 "artiest": a_loss.detach(),
                 "kl": kl,
+                # The rule above moves the rate every mini-batch; the last value alone hides
+                # that it climbs from the floor early in each update (KL to the rollout policy
+                # is ~0 on the first mini-batches) and falls back as the KL accumulates.
+                "learning_rate_mean": self.learning_rate,
                 **vae_logs,
                 **a_logs,
             }

@@ -96,3 +96,28 @@ def test_bounds_loss_pulls_a_drifted_mean_back_inside() -> None:
         loss.backward()
         opt.step()
     assert net(x).abs().max() < 1.3
+
+
+def test_update_reports_the_learning_rate_over_its_mini_batches() -> None:
+    """The KL rule moves the rate every mini-batch: with a KL target far above any KL reached,
+    it rises by 1.5 per mini-batch from the floor, and the update's mean rate lies below the
+    last one (the last value alone is what was logged before)."""
+    import dataclasses
+
+    from planner.config import TrainConfig
+    from planner.ppo import MIN_LEARNING_RATE, PPO
+    from planner.runner import build_model
+
+    torch.manual_seed(0)
+    cfg = TrainConfig()
+    model = build_model(cfg)
+    ppo_cfg = dataclasses.replace(cfg.ppo, desired_kl=1e6, num_learning_epochs=1, num_mini_batches=4)
+    alg = PPO(model, ppo_cfg, num_steps=4, num_envs=8)
+    for _ in range(4):
+        alg.act(torch.randn(8, model.layout.dim))
+        alg.process_env_step(torch.randn(8), torch.zeros(8), torch.zeros(8))
+    alg.compute_returns(torch.randn(8, model.layout.dim))
+    alg.set_learning_rate(MIN_LEARNING_RATE)
+    out = alg.update()
+    assert out["learning_rate"] > MIN_LEARNING_RATE * 1.5**2  # rose on at least 3 of the 4 mini-batches
+    assert MIN_LEARNING_RATE < out["learning_rate_mean"] < out["learning_rate"]
