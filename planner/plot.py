@@ -32,12 +32,16 @@ def plot(run_dir: Path, out: Path, window: int = 25) -> None:
     import matplotlib.pyplot as plt
 
     rows = load_metrics(run_dir)
-    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6))
-    panels = (
+    panels: list[tuple[str, tuple[str, ...]]] = [
         ("reward", ("reward/opening", "reward/ee_approach", "reward/ee_alignment", "reward/grasping")),
         ("success / start scale", ("train/success_rate", "curriculum/start_scale", "train/open_fraction")),
         ("ArtIEst error [rad]", ("artiest/err_before_rad", "artiest/err_during_rad", "artiest/err_entire_rad")),
-    )
+    ]
+    # Runs logged since per-direction success existed get a fourth panel.
+    per_direction = sorted({k for r in rows for k in r if k.startswith("train/success_") and k != "train/success_rate"})
+    if per_direction:
+        panels.append(("success per opening direction", tuple(per_direction)))
+    fig, axes = plt.subplots(1, len(panels), figsize=(4.4 * len(panels), 3.6))
     for ax, (title, keys) in zip(axes, panels):
         for k in keys:
             pts = [(r["iteration"], r[k]) for r in rows if k in r and r[k] == r[k]]

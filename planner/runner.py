@@ -24,6 +24,9 @@ from planner.observations import ObsLayout
 from planner.ppo import MIN_LEARNING_RATE, PPO
 from planner.vecenv import VecEnv
 
+#: Finished episodes averaged for each opening direction's logged success rate.
+PER_DIRECTION_WINDOW = 100
+
 
 def build_model(cfg: TrainConfig) -> PlannerModel:
     return PlannerModel(cfg.model, ObsLayout(cfg.env.safe.dim))
@@ -54,6 +57,8 @@ class Runner:
         self.iteration = 0
         self.wall_s = 0.0
         self.success: deque[float] = deque(maxlen=cfg.curriculum.success_window)
+        #: Success of the last episodes per opening direction (logged, not used by the curriculum).
+        self.success_by_direction: dict[str, deque[float]] = {}
         if resume is not None:
             self.load(resume)
         elif init_from is not None:
@@ -91,6 +96,19 @@ class Runner:
         except (KeyError, RuntimeError, ValueError) as e:
             raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
         self.success.extend(d.get("extra", {}).get("success_history", []))
+
+    def record_episodes(self, episodes: list[dict]) -> None:
+        """Add finished episodes to the success windows (overall, and per opening direction)."""
+        for ep in episodes:
+            self.success.append(float(ep["success"]))
+            window = self.success_by_direction.setdefault(
+                str(ep.get("direction", "unknown")), deque(maxlen=PER_DIRECTION_WINDOW)
+            )
+            window.append(float(ep["success"]))
+
+    def success_per_direction(self) -> dict[str, float]:
+        """Mean success of the last :data:`PER_DIRECTION_WINDOW` episodes of each direction seen."""
+        return {d: float(np.mean(w)) for d, w in sorted(self.success_by_direction.items())}
 
     def curriculum(self) -> tuple[float, float, float, float]:
         """(lambda_t = success rate, start-box scale, trunk-limit blend, push-limit multiplier)."""
@@ -143,8 +161,7 @@ class Runner:
                 t_collect = time.time() - t0
                 self.alg.compute_returns(obs)
                 losses = self.alg.update()
-                for ep in episodes:
-                    self.success.append(float(ep["success"]))
+                self.record_episodes(episodes)
                 self.iteration += 1
                 dt = time.time() - t0
                 self.wall_s = wall0 + (time.time() - t_start)
@@ -167,6 +184,7 @@ class Runner:
                         "train/wall_s": self.wall_s,
                     }
                 )
+                scalars.update({f"train/success_{d}": v for d, v in self.success_per_direction().items()})
                 if episodes:
                     scalars["train/episode_success"] = float(np.mean([e["success"] for e in episodes]))
                     scalars["train/open_fraction"] = float(np.mean([e["open_fraction"] for e in episodes]))

@@ -92,3 +92,22 @@ def test_push_limit_curriculum_tightens_to_one(tmp_path: Path, monkeypatch) -> N
     runner.env.close()
     with pytest.raises(ConfigError, match="push_scale_start"):
         CurriculumConfig(push_scale_start=0.5)
+
+
+def test_success_is_logged_per_opening_direction(tmp_path: Path, monkeypatch) -> None:
+    objs = procedural_objects("test", tmp_path / "objs")[:2]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    cfg = dataclasses.replace(TrainConfig(), num_workers=0, envs_per_worker=1, num_steps_per_env=2)
+    runner = Runner(cfg, tmp_path / "run")
+    try:
+        runner.record_episodes(
+            [
+                {"success": 1.0, "direction": "left"},
+                {"success": 0.0, "direction": "left"},
+                {"success": 0.0, "direction": "drawer"},
+            ]
+        )
+        assert runner.success_per_direction() == {"drawer": 0.0, "left": 0.5}
+        assert list(runner.success) == [1.0, 0.0, 0.0]  # the curriculum's window sees all three
+    finally:
+        runner.env.close()
