@@ -34,7 +34,7 @@ from openheart.messages import (
     StateCodec,
     peek_header,
 )
-from openheart.services.runtime import ServiceBase, Stopped, Tag
+from openheart.services.runtime import ServiceBase, Tag
 from openheart.services.summary import Timings
 from openheart.transport import Bus
 
@@ -164,23 +164,10 @@ class ControllerService(ServiceBase):
         }
 
     def run(self) -> int:
-        while True:
-            item = self.inbox.get(timeout_s=0.5)
-            if item is None:
-                self._check_pending_timeout()
-                continue
-            tag, payload = item
-            if tag == Tag.STATE:
-                self._on_state(payload)
-            elif tag == Tag.COMMAND:
-                self._on_command(payload)
-            elif tag == Tag.EPISODE:
-                if not self._on_episode(payload):
-                    return 0
-            elif tag == Tag.PEER:
-                self.handle_peer(payload)
-            elif tag == Tag.STOP:
-                raise Stopped("signal")
+        return self.dispatch(
+            {Tag.STATE: self._on_state, Tag.COMMAND: self._on_command, Tag.EPISODE: self._on_episode},
+            on_idle=self._check_pending_timeout,
+        )
 
     # -- handlers ----------------------------------------------------------------------------------
     def _on_episode(self, payload: bytes) -> bool:

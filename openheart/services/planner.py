@@ -29,7 +29,7 @@ from openheart.messages import (
     no_object_perception,
     peek_header,
 )
-from openheart.services.runtime import ServiceBase, Stopped, Tag
+from openheart.services.runtime import ServiceBase, Tag
 from openheart.services.summary import Timings
 from openheart.transport import Bus
 
@@ -115,22 +115,9 @@ class PlannerService(ServiceBase):
         return {**super().stats(), **self.node.stats(), "episode": self.episode, "steps": self.steps}
 
     def run(self) -> int:
-        while True:
-            item = self.inbox.get(timeout_s=0.5)
-            if item is None:
-                continue
-            tag, payload = item
-            if tag == Tag.STATE:
-                self._on_state(payload)
-            elif tag == Tag.PERCEPTION:
-                self._on_perception(payload)
-            elif tag == Tag.EPISODE:
-                if not self._on_episode(payload):
-                    return 0
-            elif tag == Tag.PEER:
-                self.handle_peer(payload)
-            elif tag == Tag.STOP:
-                raise Stopped("signal")
+        return self.dispatch(
+            {Tag.STATE: self._on_state, Tag.PERCEPTION: self._on_perception, Tag.EPISODE: self._on_episode}
+        )
 
     def _on_episode(self, payload: bytes) -> bool:
         msg = self.decode_episode(payload)

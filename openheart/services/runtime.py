@@ -6,7 +6,7 @@ import json
 import logging
 import signal
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from enum import IntEnum
 from typing import Any
@@ -94,6 +94,32 @@ class ServiceBase:
             "peers_alive": sorted(self.peers.alive() - {self.name}),
             "peer_events": [[s, a] for s, a in self.peer_events],
         }
+
+    def dispatch(
+        self, handlers: Mapping[int, Callable[[bytes], Any]], on_idle: Callable[[], None] | None = None
+    ) -> int:
+        """The service loop: hand each inbox item to the handler of its tag.
+
+        :attr:`Tag.PEER` and :attr:`Tag.STOP` are handled here (a stop raises :class:`Stopped`);
+        the loop returns 0 when the :attr:`Tag.EPISODE` handler returns False (SHUTDOWN). Items
+        of tags without a handler are dropped. ``on_idle`` runs when the inbox stays empty for
+        half a second."""
+        while True:
+            item = self.inbox.get(timeout_s=0.5)
+            if item is None:
+                if on_idle is not None:
+                    on_idle()
+                continue
+            tag, payload = item
+            if tag == Tag.PEER:
+                self.handle_peer(payload)
+            elif tag == Tag.STOP:
+                raise Stopped("signal")
+            elif tag == Tag.EPISODE:
+                if not handlers[Tag.EPISODE](payload):
+                    return 0
+            elif (handle := handlers.get(tag)) is not None:
+                handle(payload)
 
     def is_shutdown(self, msg: EpisodeControl | None) -> bool:
         return msg is not None and msg.action == EpisodeAction.SHUTDOWN
