@@ -31,6 +31,10 @@ class CurriculumConfig:
     trunk_ramp_fraction: fraction of the run over which the idealised trunk's limits tighten
         from ``controllers.ideal.LOOSE_TRUNK_LIMITS`` to ``env.ideal``'s (0: tight from the
         start), so a policy trained with a strong trunk can be fine-tuned toward the legged one.
+    direction_focus: share of episodes whose object is drawn by opening direction in proportion
+        to that direction's recent failure rate (the rest uniformly over the objects); 0 is the
+        paper's uniform sampling. Counters a policy that masters one hinge side and stops
+        trying the others (see :func:`planner.env.direction_probabilities`).
     """
 
     start_scale_min: float = 0.25
@@ -40,10 +44,13 @@ class CurriculumConfig:
     trunk_ramp_fraction: float = 0.0
     push_scale_start: float = 1.0
     push_ramp_fraction: float = 0.0
+    direction_focus: float = 0.0
 
     def __post_init__(self) -> None:
         if self.push_scale_start < 1.0:
             raise ConfigError(f"push_scale_start must be >= 1, got {self.push_scale_start}")
+        if not 0.0 <= self.direction_focus <= 1.0:
+            raise ConfigError(f"direction_focus must be in [0, 1], got {self.direction_focus}")
 
 
 @dataclass(frozen=True)

@@ -137,6 +137,25 @@ def sample_start(cfg: EnvConfig, rng: np.random.Generator, scale: float = 1.0) -
     return xy, yaw
 
 
+def direction_probabilities(directions: list[str], success: dict[str, float], focus: float) -> dict[str, float]:
+    """Probability of drawing each opening direction: ``focus`` of the mass in proportion to the
+    directions' failure rates ``1 - success[d]`` (a direction without a record counts as never
+    opened), the rest in proportion to how many objects open that way (uniform object sampling).
+
+    ``focus = 0`` is uniform object sampling. If every direction succeeds always, the
+    failure-driven share falls back to uniform as well."""
+    if not directions:
+        raise ConfigError("no objects to sample")
+    if not 0.0 <= focus <= 1.0:
+        raise ConfigError(f"direction focus must be in [0, 1], got {focus}")
+    kinds = sorted(set(directions))
+    share = {d: directions.count(d) / len(directions) for d in kinds}
+    fail = {d: 1.0 - float(np.clip(success.get(d, 0.0), 0.0, 1.0)) for d in kinds}
+    total = sum(fail.values())
+    driven = {d: fail[d] / total for d in kinds} if total > 0 else share
+    return {d: (1.0 - focus) * share[d] + focus * driven[d] for d in kinds}
+
+
 class ObjectSim:
     """An idealised tracker loaded with one object, plus its name-indexed geom sets."""
 
@@ -244,14 +263,32 @@ class OpeningEnv:
         self.stats = EpisodeStats()
         self._cmds = [np.zeros(10), np.zeros(10)]
         self._state: RobotState
+        #: Opening-direction probabilities for the next resets (None: uniform over the objects).
+        self.direction_p: dict[str, float] | None = None
 
     def _sim_for(self, obj: Articulated) -> ObjectSim:
         if obj.name not in self._sims:
             self._sims[obj.name] = ObjectSim(obj, self.cfg, self.ik)
         return self._sims[obj.name]
 
+    def set_direction_focus(self, success: dict[str, float] | None, focus: float) -> None:
+        """Draw the next episodes' objects by :func:`direction_probabilities` (``focus = 0`` or no
+        record: uniformly)."""
+        if success is None or focus <= 0.0:
+            self.direction_p = None
+            return
+        self.direction_p = direction_probabilities([o.opening_direction for o in self.objects], success, focus)
+
+    def _draw_object(self) -> int:
+        if self.direction_p is None:
+            return int(self.rng.integers(len(self.objects)))
+        kinds = list(self.direction_p)
+        d = kinds[int(self.rng.choice(len(kinds), p=np.array([self.direction_p[k] for k in kinds])))]
+        idx = [i for i, o in enumerate(self.objects) if o.opening_direction == d]
+        return idx[int(self.rng.integers(len(idx)))]
+
     def reset(self, obj_index: int | None = None) -> np.ndarray:
-        k = int(self.rng.integers(len(self.objects))) if obj_index is None else obj_index
+        k = self._draw_object() if obj_index is None else obj_index
         self.sim = self._sim_for(self.objects[k])
         self.sim.tracker.set_config(blend_trunk_limits(self.cfg.ideal, self.trunk_blend))
         xy, yaw = sample_start(self.cfg, self.rng, self.start_scale)
@@ -385,12 +422,19 @@ class BatchEnv:
         return np.stack(out)
 
     def set_curriculum(
-        self, shaping: float, start_scale: float, trunk_blend: float = 1.0, push_scale: float = 1.0
+        self,
+        shaping: float,
+        start_scale: float,
+        trunk_blend: float = 1.0,
+        push_scale: float = 1.0,
+        direction_success: dict[str, float] | None = None,
+        direction_focus: float = 0.0,
     ) -> None:
-        """lambda_t, the start-box scale, the trunk-limit blend (from each env's next episode) and
-        the push-limit loosening (at once)."""
+        """lambda_t, the start-box scale, the trunk-limit blend (from each env's next episode),
+        the push-limit loosening (at once) and the opening-direction sampling (next resets)."""
         for e in self.envs:
             e.shaping, e.start_scale, e.trunk_blend, e.push_scale = shaping, start_scale, trunk_blend, push_scale
+            e.set_direction_focus(direction_success, direction_focus)
 
     def desync(self) -> None:
         """Start each env at a random point of its first episode (spread the resets)."""
@@ -411,4 +455,4 @@ class BatchEnv:
 
 
 GRIPPER_BODIES = _GRIPPER_BODIES
-__all__ = ["BatchEnv", "EnvConfig", "OpeningEnv", "sample_start", "spec"]
+__all__ = ["BatchEnv", "EnvConfig", "OpeningEnv", "direction_probabilities", "sample_start", "spec"]

@@ -57,7 +57,8 @@ class Runner:
         self.iteration = 0
         self.wall_s = 0.0
         self.success: deque[float] = deque(maxlen=cfg.curriculum.success_window)
-        #: Success of the last episodes per opening direction (logged, not used by the curriculum).
+        #: Success of the last episodes per opening direction (logged; drives the object sampling
+        #: when ``curriculum.direction_focus > 0``).
         self.success_by_direction: dict[str, deque[float]] = {}
         if resume is not None:
             self.load(resume)
@@ -73,6 +74,8 @@ class Runner:
         self.iteration = int(d["iteration"])
         self.wall_s = float(d["extra"].get("wall_s", 0.0))
         self.success.extend(d["extra"].get("success_history", []))
+        for k, hist in d["extra"].get("success_by_direction", {}).items():
+            self.success_by_direction[k] = deque(hist, maxlen=PER_DIRECTION_WINDOW)
 
     def init_from(self, path: Path) -> None:
         """Start from another run's weights (model, normaliser, optimisers, success history) with
@@ -144,7 +147,10 @@ class Runner:
                     break
                 t0 = time.time()
                 sr, scale, blend, push_scale = self.curriculum()
-                self.env.set_curriculum(sr, scale, blend, push_scale)
+                focus = self.cfg.curriculum.direction_focus
+                self.env.set_curriculum(
+                    sr, scale, blend, push_scale, self.success_per_direction() if focus > 0 else None, focus
+                )
                 episodes: list[dict] = []
                 err_before, err_during = [], []
                 for _ in range(cfg.num_steps_per_env):
@@ -227,6 +233,10 @@ class Runner:
             w.writerow([self.iteration, json.dumps(row)])
 
     def save(self) -> None:
-        extra = {"wall_s": self.wall_s, "success_history": list(self.success)}
+        extra = {
+            "wall_s": self.wall_s,
+            "success_history": list(self.success),
+            "success_by_direction": {k: list(w) for k, w in self.success_by_direction.items()},
+        }
         save_checkpoint(self.log_dir / f"model_{self.iteration}.pt", self.alg, self.cfg, self.iteration, extra)
         save_checkpoint(self.log_dir / "model_latest.pt", self.alg, self.cfg, self.iteration, extra)

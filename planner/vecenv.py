@@ -87,10 +87,18 @@ class VecEnv:
         return np.concatenate(self._call("reset"))
 
     def set_curriculum(
-        self, shaping: float, start_scale: float, trunk_blend: float = 1.0, push_scale: float = 1.0
+        self,
+        shaping: float,
+        start_scale: float,
+        trunk_blend: float = 1.0,
+        push_scale: float = 1.0,
+        direction_success: dict[str, float] | None = None,
+        direction_focus: float = 0.0,
     ) -> None:
+        """See :meth:`planner.env.BatchEnv.set_curriculum`."""
         n = max(self.num_workers, 1)
-        self._call("curriculum", [(shaping, start_scale, trunk_blend, push_scale)] * n)
+        args = (shaping, start_scale, trunk_blend, push_scale, direction_success, direction_focus)
+        self._call("curriculum", [args] * n)
 
     def desync(self) -> None:
         self._call("desync", [None] * max(self.num_workers, 1))

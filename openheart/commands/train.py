@@ -61,6 +61,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=None,
         help="weight of the penalty on action means beyond +-1.1 (default: the config's, 0.1; 0 turns it off)",
     )
+    p.add_argument(
+        "--direction-focus",
+        type=float,
+        default=0.0,
+        help="share of episodes drawn by opening direction in proportion to its recent failure rate (0: uniform)",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -99,6 +105,7 @@ def _train(args: argparse.Namespace) -> int:
                 trunk_ramp_fraction=args.trunk_ramp_fraction,
                 push_scale_start=args.push_scale_start,
                 push_ramp_fraction=args.push_ramp_fraction,
+                direction_focus=args.direction_focus,
             ),
         )
     if args.resume is not None and args.init_from is not None:
