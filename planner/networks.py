@@ -204,8 +204,16 @@ class PlannerModel(nn.Module):
         return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
 
     @torch.no_grad()
-    def act(self, obs: torch.Tensor, deterministic: bool = False) -> tuple[torch.Tensor, ArtiestOut, torch.Tensor]:
-        """(action, ArtIEst outputs, the actor's input)."""
+    def act(
+        self, obs: torch.Tensor, deterministic: bool = False, generator: torch.Generator | None = None
+    ) -> tuple[torch.Tensor, ArtiestOut, torch.Tensor]:
+        """(action, ArtIEst outputs, the actor's input). A sampled action draws from ``generator``
+        when one is given (reproducible evaluation), else from torch's global generator."""
         actor_in, _, art, _ = self.features(obs)
         dist = self.distribution(actor_in)
-        return (dist.mean if deterministic else dist.sample()), art, actor_in
+        if deterministic:
+            return dist.mean, art, actor_in
+        if generator is None:
+            return dist.sample(), art, actor_in
+        noise = torch.randn(dist.mean.shape, generator=generator, dtype=dist.mean.dtype)
+        return dist.mean + dist.stddev * noise, art, actor_in

@@ -98,6 +98,8 @@ class LearnedPlanner:
         self.last_alpha_prop = np.zeros(3)
         self.last_gamma = 0.0
         self.last_actor_in = np.zeros(model.actor_dim, dtype=np.float32)
+        #: Draws of a stochastic planner, reseeded by every :meth:`reset`.
+        self._generator = torch.Generator().manual_seed(0)
 
     @classmethod
     def from_checkpoint(
@@ -121,6 +123,7 @@ class LearnedPlanner:
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         rng = np.random.default_rng(seed)
+        self._generator.manual_seed(int(seed))
         self.features.reset(state, perception.handle_corners_world, perception.panel_corners_world, rng)
         self._seq = 0
         if self.envelope is not None:
@@ -139,7 +142,9 @@ class LearnedPlanner:
         """The policy's action (10,) for ``obs``; updates the ArtIEst readouts and
         ``last_actor_in`` (the actor's input for it)."""
         with torch.no_grad():
-            action, art, actor_in = self.model.act(torch.from_numpy(obs)[None], deterministic=self.deterministic)
+            action, art, actor_in = self.model.act(
+                torch.from_numpy(obs)[None], deterministic=self.deterministic, generator=self._generator
+            )
         self.last_actor_in = actor_in[0].numpy()
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
         self.last_alpha_ext = art.alpha_ext[0].numpy().astype(float)

@@ -31,6 +31,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="send the learned planner's base-velocity command without its training clip and slew",
     )
+    p.add_argument(
+        "--stochastic",
+        action="store_true",
+        help="sample the learned planner's actions from its Gaussian (seeded per episode) instead of the mean",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -61,8 +66,8 @@ def _eval(args: argparse.Namespace) -> int:
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
     )
     if args.planner == "scripted":
-        if args.checkpoint is not None:
-            raise SystemExit("--checkpoint applies to --planner learned only")
+        if args.checkpoint is not None or args.stochastic:
+            raise SystemExit("--checkpoint and --stochastic apply to --planner learned only")
         from planner.scripted import ScriptedPlanner
 
         out = evaluate(cfg, partial(ScriptedPlanner, "handle"), progress=not args.json, workers=args.workers)
@@ -70,14 +75,18 @@ def _eval(args: argparse.Namespace) -> int:
     else:
         ckpt = args.checkpoint or DEFAULT_CHECKPOINT
         LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
+        deterministic = not args.stochastic
         # On the legged robot the base-velocity command is held inside the QP's trotting envelope.
         limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
         # The training envelope (clip and slew of the base velocity) is the tight trunk's.
         envelope = not args.no_envelope and args.trunk_limits != "loose"
-        make = partial(LearnedPlanner.from_checkpoint, ckpt, base_vel_limit=limit, envelope=envelope)
+        make = partial(
+            LearnedPlanner.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope
+        )
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
         out["envelope"] = envelope
+        out["deterministic"] = deterministic
         out["checkpoint"] = str(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:

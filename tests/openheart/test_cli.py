@@ -25,3 +25,9 @@ def test_robot_info_json() -> None:
         assert key in info
     assert info["fk_max_err_m"] <= 1e-6
     assert info["nq"] == 27 and info["nv"] == 26 and info["nu"] == 19
+
+
+def test_eval_rejects_stochastic_for_the_scripted_planner() -> None:
+    r = _run("eval", "--planner", "scripted", "--stochastic", "--episodes", "1", "--json")
+    assert r.returncode != 0
+    assert "--stochastic" in r.stderr
