@@ -87,10 +87,19 @@ def _eval(args: argparse.Namespace) -> int:
         out["planner"] = "learned"
         out["envelope"] = envelope
         out["deterministic"] = deterministic
-        out["checkpoint"] = str(ckpt)
+        out["checkpoint"] = _shown(ckpt)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(json.dumps(out, indent=2))
     print(text)
     return 0
+
+
+def _shown(path: Path) -> str:
+    """``path`` relative to the working directory where it lies below it (results name the
+    checkpoint the way the command did, not the machine's folders)."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
