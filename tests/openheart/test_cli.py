@@ -31,3 +31,15 @@ def test_eval_rejects_stochastic_for_the_scripted_planner() -> None:
     r = _run("eval", "--planner", "scripted", "--stochastic", "--episodes", "1", "--json")
     assert r.returncode != 0
     assert "--stochastic" in r.stderr
+
+
+def test_eval_names_checkpoints_relative_to_the_working_directory(tmp_path, monkeypatch) -> None:
+    from pathlib import Path
+
+    from openheart.commands.eval import _shown
+
+    monkeypatch.chdir(tmp_path)
+    assert _shown(tmp_path / "runs" / "model.pt") == "runs/model.pt"
+    assert _shown(Path("runs/model.pt")) == "runs/model.pt"
+    outside = Path("/nonexistent-root/model.pt")
+    assert _shown(outside) == str(outside)
