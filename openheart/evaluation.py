@@ -30,6 +30,7 @@ from scipy.spatial.transform import Rotation
 
 from openheart.contracts import ObjectPerception, Planner, RobotState
 from openheart.errors import ConfigError
+from openheart.provenance import machine, versions
 from openheart.world import FloorWrench
 
 SUCCESS_FRACTION = 0.33
@@ -393,10 +394,11 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
     }
 
 
-def _objects(cfg: EvalConfig) -> list[Any]:
+def _objects(cfg: EvalConfig) -> list[tuple[int, Any]]:
+    """(index in the whole split, object) of the objects to evaluate."""
     from planner.articulated import list_objects
 
-    objs = list_objects(cfg.split)
+    objs = list(enumerate(list_objects(cfg.split)))
     if cfg.objects is not None and cfg.objects < len(objs):
         idx = np.random.default_rng(cfg.seed).choice(len(objs), cfg.objects, replace=False)
         objs = [objs[i] for i in sorted(idx)]
@@ -404,9 +406,10 @@ def _objects(cfg: EvalConfig) -> list[Any]:
 
 
 def episode_seed(split_seed: int, obj_index: int, episode: int) -> int:
-    """The seed of one episode: a function of (split seed, object index, episode) only, so the
-    result does not depend on the number of workers, and two checkpoints evaluated with the same
-    seed see the same episodes (paired comparisons)."""
+    """The seed of one episode: a function of (split seed, the object's index in the whole split,
+    episode) only, so the result does not depend on the number of workers or on ``--objects``
+    (a subsample repeats the full run's episodes of its objects), and two checkpoints evaluated
+    with the same seed see the same episodes (paired comparisons)."""
     return split_seed * 100003 + obj_index * 101 + episode
 
 
@@ -423,7 +426,8 @@ def _worker_init(cfg: EvalConfig, make_planner: Any) -> None:
 def _worker_run(job: tuple[int, int]) -> EpisodeResult:
     i, e = job
     cfg: EvalConfig = _worker["cfg"]
-    return _run(cfg, _worker["objs"][i], _worker["planner"], i, e)
+    k, obj = _worker["objs"][i]
+    return _run(cfg, obj, _worker["planner"], k, e)
 
 
 def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> EpisodeResult:
@@ -450,7 +454,8 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers
     if workers == 1:
         planner = make_planner()
         for i, e in jobs:
-            results.append(_run(cfg, objs[i], planner, i, e))
+            k, obj = objs[i]
+            results.append(_run(cfg, obj, planner, k, e))
             bar.update(1)
     else:
         import multiprocessing as mp
@@ -460,11 +465,15 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers
                 results.append(res)
                 bar.update(1)
                 bar.set_postfix(success=f"{np.mean([r.success for r in results]):.2f}")
-        order = {o.name: k for k, o in enumerate(objs)}
+        order = {o.name: k for k, o in objs}
         results.sort(key=lambda r: (order[r.object], r.episode))
     bar.close()
     out = summarize(results, cfg.low_level, cfg.split)
     out["config"] = asdict(cfg)
-    out["per_object"] = {o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for o in objs}
+    out["per_object"] = {
+        o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for _, o in objs
+    }
     out["per_episode"] = [r.record() for r in results]
+    out["versions"] = versions()
+    out["machine"] = machine()
     return out

@@ -161,3 +161,32 @@ def test_robot_contact_wrench_has_the_right_sign_and_lever() -> None:
     assert abs(force[0]) < 1e-6 and abs(force[1]) < 1e-6
     assert abs(moment[1] + 0.2 * force[2]) < 0.05
     assert any(k.startswith("gripper_link>static:table") for k in rc.since(0.0))
+
+
+def test_a_subsample_repeats_the_full_runs_episodes_of_its_objects() -> None:
+    from functools import partial
+
+    from openheart.evaluation import episode_seed
+    from planner.articulated import list_objects
+    from planner.scripted import ScriptedPlanner
+
+    names = [o.name for o in list_objects("train")]
+    cfg = EvalConfig(split="train", episodes=1, objects=2, low_level="ideal", episode_s=0.5)
+    out = evaluate(cfg, partial(ScriptedPlanner, "handle"))
+    for r in out["per_episode"]:
+        # Seeded by the object's place in the whole split, not in the subsample.
+        assert r["seed"] == episode_seed(cfg.seed, names.index(r["object"]), r["episode"])
+    assert any(names.index(r["object"]) > 1 for r in out["per_episode"])
+
+
+def test_results_record_versions_and_machine() -> None:
+    from functools import partial
+
+    from planner.scripted import ScriptedPlanner
+
+    cfg = EvalConfig(split="train", episodes=1, objects=1, low_level="ideal", episode_s=0.2)
+    out = evaluate(cfg, partial(ScriptedPlanner, "handle"))
+    import mujoco
+
+    assert out["versions"]["mujoco"] == mujoco.__version__
+    assert out["machine"]["cpus"] >= 1 and out["machine"]["cpu"]
