@@ -39,11 +39,12 @@ def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_wo
     from tqdm import tqdm
 
     from planner.articulated import list_objects
+    from planner.env import Curriculum
     from planner.vecenv import VecEnv
 
     env = VecEnv(list_objects(cfg.split), cfg.env, envs_per_worker, workers, seed)
     try:
-        env.set_curriculum(1.0, 1.0, 1.0)  # the paper's start distribution, the legged trunk limits
+        env.set_curriculum(Curriculum(1.0, 1.0, 1.0))  # the paper's start distribution, the legged trunk limits
         obs = torch.from_numpy(env.reset()).float()
         mean_mask = (torch.arange(env.num_envs) % 2 == 0)[:, None]
         rows = []

@@ -137,6 +137,27 @@ def sample_start(cfg: EnvConfig, rng: np.random.Generator, scale: float = 1.0) -
     return xy, yaw
 
 
+@dataclass(frozen=True)
+class Curriculum:
+    """What the training curriculum sets on the environments each iteration.
+
+    Attributes:
+        shaping: lambda_t, the reward-shaping coefficient (the average success rate).
+        start_scale: start-box scale (from each env's next episode).
+        trunk_blend: loose-to-legged trunk-limit blend (from each env's next episode).
+        push_scale: push-limit loosening (at once).
+        direction_success: recent success per opening direction (None: no record).
+        direction_focus: share of episodes drawn by :func:`direction_probabilities` (next resets).
+    """
+
+    shaping: float
+    start_scale: float
+    trunk_blend: float = 1.0
+    push_scale: float = 1.0
+    direction_success: dict[str, float] | None = None
+    direction_focus: float = 0.0
+
+
 def direction_probabilities(directions: list[str], success: dict[str, float], focus: float) -> dict[str, float]:
     """Probability of drawing each opening direction: ``focus`` of the mass in proportion to the
     directions' failure rates ``1 - success[d]`` (a direction without a record counts as never
@@ -421,20 +442,15 @@ class BatchEnv:
             out.append(e.reset())
         return np.stack(out)
 
-    def set_curriculum(
-        self,
-        shaping: float,
-        start_scale: float,
-        trunk_blend: float = 1.0,
-        push_scale: float = 1.0,
-        direction_success: dict[str, float] | None = None,
-        direction_focus: float = 0.0,
-    ) -> None:
-        """lambda_t, the start-box scale, the trunk-limit blend (from each env's next episode),
-        the push-limit loosening (at once) and the opening-direction sampling (next resets)."""
+    def set_curriculum(self, c: Curriculum) -> None:
         for e in self.envs:
-            e.shaping, e.start_scale, e.trunk_blend, e.push_scale = shaping, start_scale, trunk_blend, push_scale
-            e.set_direction_focus(direction_success, direction_focus)
+            e.shaping, e.start_scale, e.trunk_blend, e.push_scale = (
+                c.shaping,
+                c.start_scale,
+                c.trunk_blend,
+                c.push_scale,
+            )
+            e.set_direction_focus(c.direction_success, c.direction_focus)
 
     def desync(self) -> None:
         """Start each env at a random point of its first episode (spread the resets)."""
@@ -455,4 +471,4 @@ class BatchEnv:
 
 
 GRIPPER_BODIES = _GRIPPER_BODIES
-__all__ = ["BatchEnv", "EnvConfig", "OpeningEnv", "direction_probabilities", "sample_start", "spec"]
+__all__ = ["BatchEnv", "Curriculum", "EnvConfig", "OpeningEnv", "direction_probabilities", "sample_start", "spec"]

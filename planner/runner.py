@@ -19,6 +19,7 @@ import torch
 from openheart.errors import CheckpointError
 from planner.articulated import list_objects
 from planner.config import TrainConfig, save_config
+from planner.env import Curriculum
 from planner.networks import PlannerModel, direction_error_rad
 from planner.observations import ObsLayout
 from planner.ppo import MIN_LEARNING_RATE, PPO
@@ -113,8 +114,8 @@ class Runner:
         """Mean success of the last :data:`PER_DIRECTION_WINDOW` episodes of each direction seen."""
         return {d: float(np.mean(w)) for d, w in sorted(self.success_by_direction.items())}
 
-    def curriculum(self) -> tuple[float, float, float, float]:
-        """(lambda_t = success rate, start-box scale, trunk-limit blend, push-limit multiplier)."""
+    def curriculum(self) -> Curriculum:
+        """This iteration's curriculum (lambda_t = the success rate)."""
         c = self.cfg.curriculum
         sr = float(np.mean(self.success)) if self.success else 0.0
         progress = self.iteration / max(self.cfg.max_iterations, 1)
@@ -122,7 +123,8 @@ class Runner:
         blend = 1.0 if c.trunk_ramp_fraction <= 0 else float(min(1.0, progress / c.trunk_ramp_fraction))
         push_ramp = 1.0 if c.push_ramp_fraction <= 0 else float(min(1.0, progress / c.push_ramp_fraction))
         push_scale = c.push_scale_start + (1.0 - c.push_scale_start) * push_ramp
-        return sr, scale, blend, push_scale
+        focus = c.direction_focus
+        return Curriculum(sr, scale, blend, push_scale, self.success_per_direction() if focus > 0 else None, focus)
 
     def learn(self, iterations: int, progress: bool = True) -> dict[str, float]:
         from torch.utils.tensorboard import SummaryWriter
@@ -146,11 +148,8 @@ class Runner:
                 if self.wall_s >= cfg.max_wall_s:
                     break
                 t0 = time.time()
-                sr, scale, blend, push_scale = self.curriculum()
-                focus = self.cfg.curriculum.direction_focus
-                self.env.set_curriculum(
-                    sr, scale, blend, push_scale, self.success_per_direction() if focus > 0 else None, focus
-                )
+                cur = self.curriculum()
+                self.env.set_curriculum(cur)
                 episodes: list[dict] = []
                 err_before, err_during = [], []
                 for _ in range(cfg.num_steps_per_env):
@@ -178,11 +177,11 @@ class Runner:
                         "perf/steps_per_s": cfg.num_steps_per_env * self.env.num_envs / dt,
                         "perf/collect_s": t_collect,
                         "perf/update_s": dt - t_collect,
-                        "curriculum/lambda": sr,
-                        "curriculum/start_scale": scale,
-                        "curriculum/trunk_blend": blend,
-                        "curriculum/push_scale": push_scale,
-                        "train/success_rate": sr,
+                        "curriculum/lambda": cur.shaping,
+                        "curriculum/start_scale": cur.start_scale,
+                        "curriculum/trunk_blend": cur.trunk_blend,
+                        "curriculum/push_scale": cur.push_scale,
+                        "train/success_rate": cur.shaping,
                         "artiest/err_before_rad": float(eb.mean()) if eb.numel() else float("nan"),
                         "artiest/err_during_rad": float(ed.mean()) if ed.numel() else float("nan"),
                         "artiest/err_entire_rad": float(torch.cat([eb, ed]).mean()),
@@ -208,10 +207,10 @@ class Runner:
                 last = scalars
                 bar.update(1)
                 bar.set_postfix(
-                    sr=f"{sr:.2f}",
-                    scale=f"{scale:.2f}",
-                    trunk=f"{blend:.2f}",
-                    push=f"{push_scale:.2f}",
+                    sr=f"{cur.shaping:.2f}",
+                    scale=f"{cur.start_scale:.2f}",
+                    trunk=f"{cur.trunk_blend:.2f}",
+                    push=f"{cur.push_scale:.2f}",
                     sps=f"{scalars['perf/steps_per_s']:.0f}",
                 )
                 if self.iteration % cfg.save_interval == 0:

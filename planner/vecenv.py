@@ -12,7 +12,7 @@ from multiprocessing.connection import Connection
 import numpy as np
 
 from planner.articulated import Articulated
-from planner.env import BatchEnv, EnvConfig
+from planner.env import BatchEnv, Curriculum, EnvConfig
 
 
 def _worker(conn: Connection, objects: list[Articulated], cfg: EnvConfig, num_envs: int, seed: int) -> None:
@@ -28,7 +28,7 @@ def _worker(conn: Connection, objects: list[Articulated], cfg: EnvConfig, num_en
             elif cmd == "reset":
                 conn.send(env.reset())
             elif cmd == "curriculum":
-                env.set_curriculum(*arg)
+                env.set_curriculum(arg)
                 conn.send(None)
             elif cmd == "desync":
                 env.desync()
@@ -73,7 +73,7 @@ class VecEnv:
         if self._local is not None:
             fn = {"step": self._local.step, "reset": self._local.reset}
             if cmd == "curriculum":
-                self._local.set_curriculum(*args[0])  # type: ignore[index,misc]
+                self._local.set_curriculum(args[0])  # type: ignore[index,arg-type]
                 return [None]
             if cmd == "desync":
                 self._local.desync()
@@ -86,19 +86,8 @@ class VecEnv:
     def reset(self) -> np.ndarray:
         return np.concatenate(self._call("reset"))
 
-    def set_curriculum(
-        self,
-        shaping: float,
-        start_scale: float,
-        trunk_blend: float = 1.0,
-        push_scale: float = 1.0,
-        direction_success: dict[str, float] | None = None,
-        direction_focus: float = 0.0,
-    ) -> None:
-        """See :meth:`planner.env.BatchEnv.set_curriculum`."""
-        n = max(self.num_workers, 1)
-        args = (shaping, start_scale, trunk_blend, push_scale, direction_success, direction_focus)
-        self._call("curriculum", [args] * n)
+    def set_curriculum(self, c: Curriculum) -> None:
+        self._call("curriculum", [c] * max(self.num_workers, 1))
 
     def desync(self) -> None:
         self._call("desync", [None] * max(self.num_workers, 1))

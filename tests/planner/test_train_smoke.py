@@ -87,7 +87,7 @@ def test_push_limit_curriculum_tightens_to_one(tmp_path: Path, monkeypatch) -> N
     scales = []
     for it in (0, 25, 50, 90):
         runner.iteration = it
-        scales.append(runner.curriculum()[3])
+        scales.append(runner.curriculum().push_scale)
     assert scales == [4.0, 2.5, 1.0, 1.0]
     runner.env.close()
     with pytest.raises(ConfigError, match="push_scale_start"):
