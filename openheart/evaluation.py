@@ -32,6 +32,7 @@ from openheart.contracts import ObjectPerception, Planner, RobotState
 from openheart.errors import ConfigError
 from openheart.provenance import machine, versions
 from openheart.world import FloorWrench
+from robots import spec
 
 SUCCESS_FRACTION = 0.33
 EPISODE_S = 15.0
@@ -42,7 +43,6 @@ FALL_CONTACT_WINDOW_S = 1.0
 #: Trunk tilt [rad] taken as the onset of a fall (the push measured before it, see
 #: :class:`_RobotContacts`).
 FALL_ONSET_TILT_RAD = 0.3
-_GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
 _ARM_BODIES = (
     "arm_base_link",
     "shoulder_link",
@@ -109,39 +109,6 @@ def _angle(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
-def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = int(m.body_parentid[body])
-    return False
-
-
-class _Contact:
-    """Which gripper parts touch the object's moving part."""
-
-    def __init__(self, model: mujoco.MjModel, moving_body: int) -> None:
-        def geoms_of(names: tuple[str, ...]) -> np.ndarray:
-            return np.isin(model.geom_bodyid, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in names])
-
-        self.gripper = geoms_of(_GRIPPER_BODIES)
-        self.left, self.right = geoms_of(("left_finger_link",)), geoms_of(("right_finger_link",))
-        self.moving = np.array([_descends(model, int(model.geom_bodyid[g]), moving_body) for g in range(model.ngeom)])
-
-    def __call__(self, data: mujoco.MjData) -> tuple[bool, bool]:
-        """(any gripper part touches the moving part, both fingers do)."""
-        any_part = left = right = False
-        for i in range(data.ncon):
-            c = data.contact[i]
-            g1, g2 = int(c.geom1), int(c.geom2)
-            for a, b in ((g1, g2), (g2, g1)):
-                if self.gripper[a] and self.moving[b]:
-                    any_part = True
-                    left = left or bool(self.left[a])
-                    right = right or bool(self.right[a])
-        return any_part, left and right
-
-
 class RegraspCounter:
     """Counts grasp onsets that follow a loss of the grasp of at least ``gap_steps`` steps
     (the first grasp is not a re-grasp)."""
@@ -171,7 +138,7 @@ class _RobotContacts:
         root = int(model.body_rootid[base])
         self.robot = np.array([int(model.body_rootid[model.geom_bodyid[g]]) == root for g in range(model.ngeom)])
         self.feet = np.isin(np.arange(model.ngeom), feet)
-        limb = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in (*_GRIPPER_BODIES, *_ARM_BODIES)]
+        limb = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in (*spec.GRIPPER_BODIES, *_ARM_BODIES)]
         self.limb = np.isin(model.geom_bodyid, limb)
         self.floor = np.array(
             [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_GEOM, g) == "floor" for g in range(model.ngeom)]
@@ -231,7 +198,7 @@ def run_episode(
 ) -> EpisodeResult:
     """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
     ``trunk_blend``: the idealised trunk's limits (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
-    from planner.articulated import JointIndex, alpha_now, xi_norm
+    from planner.articulated import GraspContacts, JointIndex, alpha_now, xi_norm
     from planner.env import EnvConfig, push_excess, robot_weight_n, sample_start
 
     rng = np.random.default_rng(seed)
@@ -265,7 +232,7 @@ def run_episode(
     else:
         raise ConfigError(f"unknown low level {low_level!r}; use qp or ideal")
     jidx = JointIndex.of(model, obj)
-    contact = _Contact(model, jidx.moving_body)
+    contact = GraspContacts(model, obj, jidx)
     if low_level != "ideal":
         robot_contacts = _RobotContacts(model, world.idx.foot_geoms, contact.moving)
         env_cfg, weight = EnvConfig(), robot_weight_n()
@@ -316,8 +283,8 @@ def run_episode(
                     (x for t, x in push_hist if t_on - FALL_CONTACT_WINDOW_S <= t <= t_on), default=0.0
                 )
                 break
-        in_contact, both_fingers = contact(data)
-        res.regrasps = regrasp.update(both_fingers and cmd.gripper_close)
+        left, right, in_contact = contact(data)
+        res.regrasps = regrasp.update(left and right and cmd.gripper_close)
         touched = touched or in_contact
         res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
     res.success = res.open_fraction >= SUCCESS_FRACTION
@@ -337,7 +304,7 @@ def fall_causes(results: list[EpisodeResult]) -> dict[str, int]:
         pairs = set()
         for key in r.fall_contacts:
             body, other = key.split(">", 1)
-            part = "gripper" if body in _GRIPPER_BODIES else "arm" if body in _ARM_BODIES else "body"
+            part = "gripper" if body in spec.GRIPPER_BODIES else "arm" if body in _ARM_BODIES else "body"
             pairs.add(f"{part}>{other.split(':', 1)[0]}")
         for k in pairs or {"none"}:
             out[k] = out.get(k, 0) + 1

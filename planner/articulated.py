@@ -22,6 +22,7 @@ from __future__ import annotations
 
 import hashlib
 import tempfile
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -29,8 +30,12 @@ import mujoco
 import numpy as np
 
 from openheart.errors import ObjectFileError
+from robots import spec
 
 REVOLUTE, PRISMATIC = "revolute", "prismatic"
+#: Geoms of the moving part whose names start with this are the handle (when an object
+#: does not list its handle geoms); the object format's convention.
+HANDLE_GEOM_PREFIX = "handle"
 OPENING_DIRECTIONS = ("left", "right", "up", "down", "pull")
 HANDLE_TYPES = ("bar", "handle", "knob")
 
@@ -53,6 +58,9 @@ class Articulated:
         opening_direction: one of :data:`OPENING_DIRECTIONS`.
         handle_type: one of :data:`HANDLE_TYPES`.
         moving_body: name of the body carried by the joint (panel + handle).
+        closed: joint position of the closed state (``None``: the lower limit).
+        handle_geoms: names of the handle's geoms, the part a grasp must hold (empty: the
+            moving part's geoms whose names start with :data:`HANDLE_GEOM_PREFIX`).
     """
 
     name: str
@@ -67,6 +75,7 @@ class Articulated:
     handle_type: str
     moving_body: str
     closed: float | None = None
+    handle_geoms: tuple[str, ...] = ()
 
     @property
     def q_closed(self) -> float:
@@ -102,6 +111,79 @@ class JointIndex:
         if j < 0 or b < 0:
             raise ObjectFileError(f"{obj.name}: joint {obj.joint_name!r} or body {obj.moving_body!r} not in the model")
         return cls(j, int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), b)
+
+
+def descends(model: mujoco.MjModel, body: int, ancestor: int) -> bool:
+    """Whether ``body`` is ``ancestor`` or one of its descendants (every body descends from the world, 0)."""
+    while body > 0:
+        if body == ancestor:
+            return True
+        body = int(model.body_parentid[body])
+    return ancestor == 0
+
+
+def subtree_geoms(model: mujoco.MjModel, ancestor: int) -> np.ndarray:
+    """(ngeom,) bool: the geoms of ``ancestor``'s body and of its descendants."""
+    return np.array([descends(model, int(model.geom_bodyid[g]), ancestor) for g in range(model.ngeom)], dtype=bool)
+
+
+def handle_geom_mask(model: mujoco.MjModel, obj: Articulated, idx: JointIndex) -> np.ndarray:
+    """(ngeom,) bool: the handle's geoms (``obj.handle_geoms``, else the moving part's geoms named
+    ``handle*``); a grasp is both fingers on these, not on the panel around them.
+
+    Raises:
+        ObjectFileError: a listed geom is missing or not on the moving part, or none is found.
+    """
+    moving = subtree_geoms(model, idx.moving_body)
+    mask = np.zeros(model.ngeom, dtype=bool)
+    if obj.handle_geoms:
+        for name in obj.handle_geoms:
+            g = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
+            if g < 0 or not moving[g]:
+                raise ObjectFileError(f"{obj.name}: handle geom {name!r} is not on the moving part {obj.moving_body!r}")
+            mask[g] = True
+    else:
+        names = [model.geom(g).name or "" for g in range(model.ngeom)]
+        mask = moving & np.array([n.startswith(HANDLE_GEOM_PREFIX) for n in names])
+    if not mask.any():
+        raise ObjectFileError(
+            f"{obj.name}: no handle geoms (list them, or name them {HANDLE_GEOM_PREFIX!r}...) on {obj.moving_body!r}"
+        )
+    return mask
+
+
+class GraspContacts:
+    """Which gripper parts touch an object's moving part, and whether each finger is on its handle.
+
+    A grasp (the paper's ``1{grasp}``, the re-grasp count) needs both fingers on the handle's
+    geoms (:func:`handle_geom_mask`); fingers pressed on the panel around the handle are none.
+    """
+
+    def __init__(self, model: mujoco.MjModel, obj: Articulated, idx: JointIndex) -> None:
+        def bodies(names: tuple[str, ...]) -> np.ndarray:
+            return np.isin(model.geom_bodyid, [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, n) for n in names])
+
+        self.gripper = bodies(spec.GRIPPER_BODIES)
+        self.left = bodies((spec.LEFT_FINGER_BODY,))
+        self.right = bodies((spec.RIGHT_FINGER_BODY,))
+        self.moving = subtree_geoms(model, idx.moving_body)
+        self.handle = handle_geom_mask(model, obj, idx)
+
+    def classify(self, pairs: Iterable[tuple[int, int]]) -> tuple[bool, bool, bool]:
+        """(left finger on the handle, right finger on the handle, any gripper part on the moving
+        part) for contacts given as geom-id pairs (either order)."""
+        left = right = grip = False
+        for g1, g2 in pairs:
+            for a, b in ((g1, g2), (g2, g1)):
+                if self.gripper[a] and self.moving[b]:
+                    grip = True
+                    left |= bool(self.left[a] and self.handle[b])
+                    right |= bool(self.right[a] and self.handle[b])
+        return left, right, grip
+
+    def __call__(self, data: mujoco.MjData) -> tuple[bool, bool, bool]:
+        """:meth:`classify` of ``data``'s active contacts."""
+        return self.classify((int(data.contact[i].geom1), int(data.contact[i].geom2)) for i in range(data.ncon))
 
 
 def xi_norm(obj: Articulated, q_joint: float) -> float:
@@ -203,6 +285,7 @@ def from_catalogue(obj: object) -> Articulated:
         handle_type=str(_get(ann, "handle_type")),
         moving_body=str(_get(joint, "body", "child_body", "moving_body")),
         closed=closed,
+        handle_geoms=tuple(str(n) for n in getattr(ann, "handle_geoms", ()) or ()),
     )
 
 
@@ -242,7 +325,11 @@ class CabinetSpec:
 
 
 def _geom(
-    pos: np.ndarray, size: tuple[float, ...], kind: str = "box", rgba: str = "0.6 0.5 0.4 1", extra: str = ""
+    pos: np.ndarray,
+    size: tuple[float, ...],
+    kind: str = "box",
+    rgba: str = "0.6 0.5 0.4 1",
+    extra: str = "",
 ) -> str:
     p = " ".join(f"{v:.5f}" for v in pos)
     s = " ".join(f"{v:.5f}" for v in size)
@@ -257,19 +344,21 @@ def _handle_geoms(cs: CabinetSpec, center: np.ndarray) -> tuple[list[str], np.nd
     out = []
     if cs.handle_type == "knob":
         stem_c = center + np.array([_HANDLE_STANDOFF / 2, 0, 0])
-        out.append(_geom(stem_c, (0.008, _HANDLE_STANDOFF / 2), "cylinder", rgba, 'zaxis="1 0 0"'))
-        out.append(_geom(center - np.array([0.005, 0, 0]), (0.02, 0.01), "cylinder", rgba, 'zaxis="1 0 0"'))
+        out.append(_geom(stem_c, (0.008, _HANDLE_STANDOFF / 2), "cylinder", rgba, 'name="handle_stem" zaxis="1 0 0"'))
+        knob_c = center - np.array([0.005, 0, 0])
+        out.append(_geom(knob_c, (0.02, 0.01), "cylinder", rgba, 'name="handle_head" zaxis="1 0 0"'))
         half = np.array([(_HANDLE_STANDOFF + 0.03) / 2, 0.02, 0.02])
         cub_c = center + np.array([_HANDLE_STANDOFF / 2 - 0.0075, 0, 0])
         return out, np.concatenate([cub_c, half])
     radius = 0.009 if cs.handle_type == "bar" else 0.011
     a, b = center - axis * cs.handle_len / 2, center + axis * cs.handle_len / 2
     ft = " ".join(f"{v:.5f}" for v in (*a, *b))
-    out.append(f'<geom type="capsule" fromto="{ft}" size="{radius}" rgba="{rgba}" contype="2" conaffinity="3"/>')
+    g = f'rgba="{rgba}" contype="2" conaffinity="3"'
+    out.append(f'<geom name="handle_bar" type="capsule" fromto="{ft}" size="{radius}" {g}/>')
     inset = 0.015 if cs.handle_type == "handle" else 0.03
-    for end in (a + axis * inset, b - axis * inset):
+    for k, end in enumerate((a + axis * inset, b - axis * inset)):
         ft = " ".join(f"{v:.5f}" for v in (*end, *(end + np.array([_HANDLE_STANDOFF, 0, 0]))))
-        out.append(f'<geom type="capsule" fromto="{ft}" size="0.006" rgba="{rgba}" contype="2" conaffinity="3"/>')
+        out.append(f'<geom name="handle_post_{k}" type="capsule" fromto="{ft}" size="0.006" {g}/>')
     half = np.abs(axis) * (cs.handle_len / 2 + radius) + (1 - np.abs(axis)) * radius
     half[0] = (_HANDLE_STANDOFF + radius) / 2
     cub_c = center + np.array([(_HANDLE_STANDOFF - radius) / 2, 0, 0])

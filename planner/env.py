@@ -19,7 +19,16 @@ from controllers.ideal import ArmIK, IdealConfig, IdealTracker, blend_trunk_limi
 from openheart.contracts import RobotState
 from openheart.errors import ConfigError
 from openheart.world import FloorWrench
-from planner.articulated import REVOLUTE, Articulated, JointIndex, cuboid_axes, motion_of, xi_norm
+from planner.articulated import (
+    REVOLUTE,
+    Articulated,
+    GraspContacts,
+    JointIndex,
+    cuboid_axes,
+    motion_of,
+    subtree_geoms,
+    xi_norm,
+)
 from planner.features import FeatureBuilder
 from planner.observations import action_to_command, command_vector
 from planner.rewards import RewardInputs, compute_rewards, reward_table
@@ -29,7 +38,6 @@ from robots import spec
 #: Opening above which the object counts as "opening" (ArtIEst proprioceptive loss on).
 OPENING_MASK_XI = 0.03
 SUCCESS_XI = 0.33
-_GRIPPER_BODIES = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
 #: Bodies of the trunk in the idealised tracker (the base and the arm's mount on it).
 _TRUNK_BODIES = ("base", "arm_base_link")
 COLLISION_TERMINATION = ("none", "trunk", "any")
@@ -185,21 +193,11 @@ class ObjectSim:
         self.tracker = IdealTracker(obj.xml_path, cfg.ideal, ik=ik)
         m = self.tracker.model
         self.joint = JointIndex.of(m, obj)
-        base = self.tracker.base_body
-        robot = np.array([_descends(m, int(m.geom_bodyid[g]), base) for g in range(m.ngeom)])
-        grip_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in _GRIPPER_BODIES]
-        gripper = np.isin(m.geom_bodyid, grip_ids)
+        self.grasp = GraspContacts(m, obj, self.joint)
+        robot = subtree_geoms(m, self.tracker.base_body)
         self.robot_geom = robot
         self._wrench = FloorWrench(m)
-        self.nongripper_geom = robot & ~gripper
-        self.moving_geom = np.array(
-            [_descends(m, int(m.geom_bodyid[g]), self.joint.moving_body) for g in range(m.ngeom)]
-        )
-        lf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "left_finger_link")
-        rf = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, "right_finger_link")
-        self.left_geom = m.geom_bodyid == lf
-        self.right_geom = m.geom_bodyid == rf
-        self.gripper_geom = gripper
+        self.nongripper_geom = robot & ~self.grasp.gripper
         trunk_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, n) for n in _TRUNK_BODIES]
         self.trunk_geom = np.isin(m.geom_bodyid, trunk_ids)
         floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor")
@@ -209,21 +207,18 @@ class ObjectSim:
         self.handle_long_axis0 = cuboid_axes(obj.handle_corners_world)[0][:, 0]
 
     def contacts(self) -> tuple[bool, bool, bool, bool]:
-        """(left finger on moving part, right finger on moving part, gripper on moving part, non-gripper collision).
+        """(left finger on the handle, right finger on the handle, gripper on the moving part,
+        non-gripper collision); see :class:`planner.articulated.GraspContacts`.
 
         Also sets :attr:`object_collision` (a non-gripper robot part touches the object) and
         :attr:`trunk_collision` (the trunk touches the object).
         """
         d = self.tracker.data
-        left = right = grip = coll = obj_coll = trunk_coll = False
-        for i in range(d.ncon):
-            c = d.contact[i]
-            g1, g2 = int(c.geom1), int(c.geom2)
+        pairs = [(int(d.contact[i].geom1), int(d.contact[i].geom2)) for i in range(d.ncon)]
+        left, right, grip = self.grasp.classify(pairs)
+        coll = obj_coll = trunk_coll = False
+        for g1, g2 in pairs:
             for a, b in ((g1, g2), (g2, g1)):
-                if self.moving_geom[b]:
-                    left |= bool(self.left_geom[a])
-                    right |= bool(self.right_geom[a])
-                    grip |= bool(self.gripper_geom[a])
                 if self.nongripper_geom[a] and not self.robot_geom[b]:
                     coll = True
                     obj_coll |= bool(self.object_geom[b])
@@ -244,14 +239,6 @@ class ObjectSim:
             if r1 != r2:
                 self._wrench.add(d, i, robot_is_geom1=r1)
         return self._wrench.result()
-
-
-def _descends(m: mujoco.MjModel, body: int, ancestor: int) -> bool:
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = int(m.body_parentid[body])
-    return ancestor == 0
 
 
 @dataclass
@@ -470,5 +457,4 @@ class BatchEnv:
         return np.stack(obs), np.array(rew, np.float32), np.array(done), np.array(tout), eps
 
 
-GRIPPER_BODIES = _GRIPPER_BODIES
 __all__ = ["BatchEnv", "Curriculum", "EnvConfig", "OpeningEnv", "direction_probabilities", "sample_start", "spec"]

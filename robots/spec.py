@@ -117,6 +117,9 @@ GRIPPER_JOINT_NAMES: tuple[str, ...] = tuple(j.name for j in GRIPPER_JOINTS)
 #: Frame names shared by all backends.
 BASE_FRAME = "base"
 EE_FRAME = "ee"
+#: Bodies of the gripper: contacts of these with an object are manipulation, not collision.
+GRIPPER_BODIES: tuple[str, ...] = ("gripper_link", "gripper_prop_link", "left_finger_link", "right_finger_link", "ee")
+LEFT_FINGER_BODY, RIGHT_FINGER_BODY = "left_finger_link", "right_finger_link"
 IMU_FRAME = "imu"
 FOOT_FRAMES: tuple[str, ...] = tuple(f"{leg}_foot" for leg in LEG_NAMES)
 
