@@ -20,8 +20,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
-import platform
 import sys
 import time
 from dataclasses import dataclass
@@ -33,6 +31,7 @@ from controllers.kinematics import ee_pose_heading
 from controllers.simloop import SimLoop
 from controllers.wbc import WbcConfig, WholeBodyQP
 from openheart.contracts import Command
+from openheart.provenance import machine, versions
 
 #: Reachable EE workspace in the heading frame: position box [m] and orientation (roll, pitch, yaw) box [rad].
 EE_POS_LOW = np.array([0.35, -0.2, 0.15])
@@ -243,7 +242,8 @@ def run(args: argparse.Namespace) -> int:
             "qp_ms_median": 1e3 * float(np.median(qps)) if qps else float("nan"),
             "control_hz": 1.0 / cfg.control_dt_s,
             "wall_s": time.perf_counter() - t0,
-            "machine": {"cpu": platform.processor() or platform.machine(), "cpus": os.cpu_count()},
+            "machine": machine(),
+            "versions": versions(),
         }
     )
     if steps == [] and p.episodes == 0:

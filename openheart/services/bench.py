@@ -19,7 +19,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import subprocess
 import sys
 import time
@@ -30,6 +29,7 @@ import numpy as np
 from openheart.contracts import Command, RobotState
 from openheart.errors import ConfigError, MessageError
 from openheart.messages import CommandCodec, StateCodec
+from openheart.provenance import machine, versions
 from openheart.transport import Inbox, ZenohBus, ZenohSettings
 
 _KEY = "openheart/bench/{}"
@@ -200,12 +200,8 @@ def run(args: argparse.Namespace) -> int:
         "lockstep_rtf": out["lockstep_rtf"] >= TARGETS["lockstep_rtf_min"],
         "inprocess_rtf": out["inprocess_rtf"] >= TARGETS["inprocess_rtf_min"],
     }
-    out["machine"] = {
-        "platform": platform.platform(),
-        "python": platform.python_version(),
-        "cpus": os.cpu_count(),
-        "load_avg_1m": os.getloadavg()[0] if hasattr(os, "getloadavg") else None,
-    }
+    out["machine"] = {**machine(), "load_avg_1m": os.getloadavg()[0] if hasattr(os, "getloadavg") else None}
+    out["versions"] = versions(("eclipse-zenoh", "mujoco", "numpy"))
     out["command"] = "openheart bench transport --json" + (" --quick" if quick else "") + f" --seed {args.seed}"
     if args.json:
         print(json.dumps(out))
