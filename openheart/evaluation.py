@@ -86,11 +86,14 @@ class EpisodeResult:
     episode: int = 0
     seed: int = 0
     wall_s: float = 0.0
+    #: the object's opening direction (left / right / up / down / out, or pull for a drawer)
+    direction: str = ""
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
         return {
             "object": self.object,
+            "direction": self.direction,
             "episode": self.episode,
             "seed": self.seed,
             "success": self.success,
@@ -204,7 +207,7 @@ def run_episode(
     rng = np.random.default_rng(seed)
     xy, yaw = sample_start(EnvConfig(), rng, 1.0)
     t_wall = time.time()
-    res = EpisodeResult(object=obj.name, success=False, open_fraction=0.0)
+    res = EpisodeResult(object=obj.name, success=False, open_fraction=0.0, direction=obj.opening_direction)
     n_steps = round(episode_s / planner.control_dt_s)
     if low_level == "ideal":
         from controllers.ideal import IdealConfig, IdealTracker, blend_trunk_limits
@@ -357,8 +360,24 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "regrasp_episodes": int(sum(r.regrasps > 0 for r in results)),
         "regrasp_successes": int(sum(r.regrasps > 0 and r.success for r in results)),
         **push_summary(results),
+        "by_direction": by_direction(results),
         "wall_s": float(sum(r.wall_s for r in results)),
     }
+
+
+def by_direction(results: list[EpisodeResult]) -> dict[str, dict[str, Any]]:
+    """Episodes, success rate, mean open fraction and falls per opening direction (a policy can
+    open one kind of object and none of another: the overall rate hides it)."""
+    out: dict[str, dict[str, Any]] = {}
+    for d in sorted({r.direction for r in results}):
+        rs = [r for r in results if r.direction == d]
+        out[d] = {
+            "episodes": len(rs),
+            "success_rate": float(np.mean([r.success for r in rs])),
+            "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
+            "falls": int(sum(r.fell for r in rs)),
+        }
+    return out
 
 
 def _objects(cfg: EvalConfig) -> list[tuple[int, Any]]:

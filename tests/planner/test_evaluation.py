@@ -14,7 +14,7 @@ from openheart.evaluation import (
     summarize,
     wilson_interval,
 )
-from planner.articulated import procedural_objects
+from planner.articulated import list_objects, procedural_objects
 from planner.config import TrainConfig
 from planner.policy import LearnedPlanner
 from planner.runner import build_model
@@ -93,6 +93,9 @@ def test_parallel_evaluation_matches_one_process() -> None:
     strip = [{k: v for k, v in r.items() if k != "wall_s"} for r in one["per_episode"]]
     assert strip == [{k: v for k, v in r.items() if k != "wall_s"} for r in two["per_episode"]]
     assert len(strip) == 4 and [r["episode"] for r in strip] == [0, 1, 0, 1]
+    directions = {o.name: o.opening_direction for o in list_objects("train")}
+    assert all(r["direction"] == directions[r["object"]] for r in strip)
+    assert sum(d["episodes"] for d in one["by_direction"].values()) == 4
     assert one["success_rate"] == two["success_rate"] and one["success_ci95"] == two["success_ci95"]
 
 
@@ -113,6 +116,20 @@ def test_fall_causes_group_the_contacts_before_a_fall() -> None:
         "gripper>static": 1,
         "none": 1,
     }
+
+
+def test_by_direction_splits_the_episodes_by_opening_direction() -> None:
+    from openheart.evaluation import by_direction, summarize
+
+    def ep(direction: str, success: bool, opened: float, fell: bool = False) -> EpisodeResult:
+        return EpisodeResult(object=direction, success=success, open_fraction=opened, fell=fell, direction=direction)
+
+    results = [ep("left", True, 0.5), ep("left", False, 0.1, fell=True), ep("out", False, 0.0), ep("left", True, 0.9)]
+    got = by_direction(results)
+    assert list(got) == ["left", "out"]
+    assert got["left"] == {"episodes": 3, "success_rate": 2 / 3, "mean_open_fraction": 0.5, "falls": 1}
+    assert got["out"] == {"episodes": 1, "success_rate": 0.0, "mean_open_fraction": 0.0, "falls": 0}
+    assert summarize(results, "ideal", "train")["by_direction"] == got
 
 
 def test_push_summary_counts_falls_after_a_push() -> None:
@@ -167,7 +184,6 @@ def test_a_subsample_repeats_the_full_runs_episodes_of_its_objects() -> None:
     from functools import partial
 
     from openheart.evaluation import episode_seed
-    from planner.articulated import list_objects
     from planner.scripted import ScriptedPlanner
 
     names = [o.name for o in list_objects("train")]
