@@ -16,7 +16,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--envs-per-worker", type=int, default=24)
     p.add_argument("--steps-per-env", type=int, default=24, help="rollout length per iteration")
     p.add_argument("--save-interval", type=int, default=25, help="iterations between checkpoints")
-    p.add_argument("--max-wall-h", type=float, default=3.0, help="stop after this many hours")
+    p.add_argument(
+        "--max-wall-h",
+        type=float,
+        default=None,
+        help="stop once the run has trained this many hours (default 3; with --resume: the run's own "
+        "limit, or this one to extend it)",
+    )
     p.add_argument("--resume", type=Path, default=None, help="checkpoint to resume (its config is used)")
     p.add_argument(
         "--init-from",
@@ -75,8 +81,12 @@ def _train(args: argparse.Namespace) -> int:
     from planner.config import TrainConfig, load_config
     from planner.runner import Runner
 
+    if args.max_wall_h is not None and not args.max_wall_h > 0:
+        raise SystemExit(f"--max-wall-h must be positive, got {args.max_wall_h}")
     if args.resume is not None:
         cfg = load_config(args.resume.parent / "config.json")
+        if args.max_wall_h is not None:
+            cfg = dataclasses.replace(cfg, max_wall_s=args.max_wall_h * 3600.0)
     else:
         base = TrainConfig()
         env = dataclasses.replace(
@@ -93,7 +103,7 @@ def _train(args: argparse.Namespace) -> int:
             envs_per_worker=args.envs_per_worker,
             num_steps_per_env=args.steps_per_env,
             save_interval=args.save_interval,
-            max_wall_s=args.max_wall_h * 3600.0,
+            max_wall_s=(3.0 if args.max_wall_h is None else args.max_wall_h) * 3600.0,
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,
             max_iterations=args.iterations or base.max_iterations,

@@ -111,3 +111,37 @@ def test_success_is_logged_per_opening_direction(tmp_path: Path, monkeypatch) ->
         assert list(runner.success) == [1.0, 0.0, 0.0]  # the curriculum's window sees all three
     finally:
         runner.env.close()
+
+
+def test_train_cli_resume_can_extend_the_wall_clock_limit(tmp_path: Path, monkeypatch) -> None:
+    from openheart.cli import main
+
+    objs = procedural_objects("test", tmp_path / "objs")[:2]
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    run = tmp_path / "run"
+    small = [
+        "--workers",
+        "0",
+        "--envs-per-worker",
+        "2",
+        "--steps-per-env",
+        "4",
+        "--save-interval",
+        "1",
+        "--no-progress",
+    ]
+    assert main(["train", "--run-dir", str(run), "--iterations", "1", "--max-wall-h", "0.5", *small]) == 0
+    assert load_config(run / "config.json").max_wall_s == 1800.0
+    ck = str(run / "model_latest.pt")
+    # Without --max-wall-h a resumed run keeps its own limit; with it, the limit is the new one.
+    assert main(["train", "--run-dir", str(run), "--resume", ck, "--iterations", "1", "--no-progress"]) == 0
+    assert load_config(run / "config.json").max_wall_s == 1800.0
+    assert (
+        main(
+            ["train", "--run-dir", str(run), "--resume", ck, "--iterations", "1", "--max-wall-h", "2", "--no-progress"]
+        )
+        == 0
+    )
+    assert load_config(run / "config.json").max_wall_s == 7200.0
+    with pytest.raises(SystemExit, match="positive"):
+        main(["train", "--run-dir", str(run), "--resume", ck, "--max-wall-h", "0"])
