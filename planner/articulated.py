@@ -325,11 +325,7 @@ class CabinetSpec:
 
 
 def _geom(
-    pos: np.ndarray,
-    size: tuple[float, ...],
-    kind: str = "box",
-    rgba: str = "0.6 0.5 0.4 1",
-    extra: str = "",
+    pos: np.ndarray, size: tuple[float, ...], kind: str = "box", rgba: str = "0.6 0.5 0.4 1", extra: str = ""
 ) -> str:
     p = " ".join(f"{v:.5f}" for v in pos)
     s = " ".join(f"{v:.5f}" for v in size)
