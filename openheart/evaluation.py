@@ -86,7 +86,8 @@ class EpisodeResult:
     episode: int = 0
     seed: int = 0
     wall_s: float = 0.0
-    #: the object's opening direction (left / right / up / down / out, or pull for a drawer)
+    #: the object's opening direction: left / right / up / down (doors), out (catalogue drawers) or pull
+    #: (procedural drawers)
     direction: str = ""
 
     def record(self) -> dict[str, Any]:
