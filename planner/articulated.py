@@ -29,7 +29,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from openheart.errors import ObjectFileError
+from openheart.errors import ConfigError, ObjectFileError
 from robots import spec
 
 REVOLUTE, PRISMATIC = "revolute", "prismatic"
@@ -300,6 +300,21 @@ def list_objects(split: str) -> list[Articulated]:
         return [from_catalogue(catalogue.load_object(getattr(i, "name", i))) for i in infos]
     except (ObjectFileError, AttributeError, TypeError, KeyError):
         return procedural_objects(split)
+
+
+def select_directions(objects: list[Articulated], directions: tuple[str, ...]) -> list[Articulated]:
+    """The objects whose opening direction is one of ``directions`` (all of them when empty).
+
+    Raises:
+        ConfigError: a direction no object has.
+    """
+    if not directions:
+        return list(objects)
+    have = sorted({o.opening_direction for o in objects})
+    unknown = [d for d in directions if d not in have]
+    if unknown:
+        raise ConfigError(f"no objects open {', '.join(unknown)}; the split has {', '.join(have)}")
+    return [o for o in objects if o.opening_direction in directions]
 
 
 # -- procedural cabinets and drawers --------------------------------------------------------

@@ -65,6 +65,8 @@ class TrainConfig:
     max_iterations: int = 3000
     save_interval: int = 25
     max_wall_s: float = 3 * 3600.0
+    #: opening directions of the split's objects to train on (empty: all of them)
+    directions: tuple[str, ...] = ()
     model: ModelConfig = field(default_factory=ModelConfig)
     ppo: PPOConfig = field(default_factory=PPOConfig)
     env: EnvConfig = field(default_factory=EnvConfig)

@@ -17,7 +17,7 @@ import numpy as np
 import torch
 
 from openheart.errors import CheckpointError
-from planner.articulated import list_objects
+from planner.articulated import list_objects, select_directions
 from planner.config import TrainConfig, save_config
 from planner.env import Curriculum
 from planner.networks import PlannerModel, direction_error_rad
@@ -51,7 +51,7 @@ class Runner:
         torch.set_num_threads(1)
         self.cfg, self.log_dir = cfg, log_dir
         log_dir.mkdir(parents=True, exist_ok=True)
-        self.objects = list_objects(cfg.split)
+        self.objects = select_directions(list_objects(cfg.split), cfg.directions)
         self.model = build_model(cfg)
         self.env = VecEnv(self.objects, cfg.env, cfg.envs_per_worker, cfg.num_workers, cfg.seed)
         self.alg = PPO(self.model, cfg.ppo, cfg.num_steps_per_env, self.env.num_envs)

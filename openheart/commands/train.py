@@ -73,6 +73,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="share of episodes drawn by opening direction in proportion to its recent failure rate (0: uniform)",
     )
+    p.add_argument(
+        "--directions",
+        nargs="+",
+        default=None,
+        metavar="DIR",
+        help="train only on the objects that open this way (e.g. out for the catalogue's drawers; default: all)",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -103,6 +110,7 @@ def _train(args: argparse.Namespace) -> int:
             envs_per_worker=args.envs_per_worker,
             num_steps_per_env=args.steps_per_env,
             save_interval=args.save_interval,
+            directions=tuple(args.directions or ()),
             max_wall_s=(3.0 if args.max_wall_h is None else args.max_wall_h) * 3600.0,
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,

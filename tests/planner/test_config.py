@@ -43,3 +43,12 @@ def test_unknown_key_is_a_checkpoint_error() -> None:
 def test_missing_config_is_a_checkpoint_error(tmp_path: Path) -> None:
     with pytest.raises(CheckpointError, match="not found"):
         load_config(tmp_path / "config.json")
+
+
+def test_config_saved_before_the_direction_filter_trains_on_every_direction(tmp_path: Path) -> None:
+    d = to_dict(TrainConfig(directions=("out",)))
+    del d["directions"]
+    assert from_dict(d).directions == ()
+    cfg = TrainConfig(directions=("out", "left"))
+    save_config(cfg, tmp_path / "config.json")
+    assert load_config(tmp_path / "config.json").directions == ("out", "left")

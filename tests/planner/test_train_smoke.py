@@ -145,3 +145,28 @@ def test_train_cli_resume_can_extend_the_wall_clock_limit(tmp_path: Path, monkey
     assert load_config(run / "config.json").max_wall_s == 7200.0
     with pytest.raises(SystemExit, match="positive"):
         main(["train", "--run-dir", str(run), "--resume", ck, "--max-wall-h", "0"])
+
+
+def test_training_on_some_opening_directions_only(tmp_path: Path, monkeypatch) -> None:
+    from planner.articulated import select_directions
+
+    objs = procedural_objects("test", tmp_path / "objs")
+    assert select_directions(objs, ()) == objs
+    drawers = select_directions(objs, ("pull",))
+    assert drawers and all(o.opening_direction == "pull" for o in drawers)
+    assert len(select_directions(objs, ("pull", "left"))) == len(drawers) + sum(
+        o.opening_direction == "left" for o in objs
+    )
+    with pytest.raises(ConfigError, match="no objects open out"):
+        select_directions(objs, ("out",))
+
+    monkeypatch.setattr("planner.runner.list_objects", lambda split: objs)
+    cfg = dataclasses.replace(
+        TrainConfig(), num_workers=0, envs_per_worker=2, num_steps_per_env=4, save_interval=1, directions=("pull",)
+    )
+    runner = Runner(cfg, tmp_path / "run")
+    try:
+        assert [o.name for o in runner.objects] == [o.name for o in drawers]
+        assert load_config(tmp_path / "run" / "config.json").directions == ("pull",)
+    finally:
+        runner.env.close()
