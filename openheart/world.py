@@ -115,7 +115,7 @@ class RobotIndex:
         acts = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_ACTUATOR, n) for n in spec.ACTUATOR_NAMES]
         base = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, spec.BASE_FRAME)
         # The robot's bodies are the base's subtree.
-        robot_bodies = [b for b in range(model.nbody) if _is_descendant(model, b, base)]
+        robot_bodies = [b for b in range(model.nbody) if is_descendant(model, b, base)]
         return cls(
             free_qpos=int(model.jnt_qposadr[root]),
             free_dof=int(model.jnt_dofadr[root]),
@@ -131,7 +131,8 @@ class RobotIndex:
         )
 
 
-def _is_descendant(model: mujoco.MjModel, body: int, ancestor: int) -> bool:
+def is_descendant(model: mujoco.MjModel, body: int, ancestor: int) -> bool:
+    """Whether ``body`` is ``ancestor`` or one of its descendants (every body descends from the world, 0)."""
     while body > 0:
         if body == ancestor:
             return True

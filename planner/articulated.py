@@ -30,6 +30,7 @@ import mujoco
 import numpy as np
 
 from openheart.errors import ConfigError, ObjectFileError
+from openheart.world import is_descendant
 from robots import spec
 
 REVOLUTE, PRISMATIC = "revolute", "prismatic"
@@ -113,18 +114,9 @@ class JointIndex:
         return cls(j, int(model.jnt_qposadr[j]), int(model.jnt_dofadr[j]), b)
 
 
-def descends(model: mujoco.MjModel, body: int, ancestor: int) -> bool:
-    """Whether ``body`` is ``ancestor`` or one of its descendants (every body descends from the world, 0)."""
-    while body > 0:
-        if body == ancestor:
-            return True
-        body = int(model.body_parentid[body])
-    return ancestor == 0
-
-
 def subtree_geoms(model: mujoco.MjModel, ancestor: int) -> np.ndarray:
     """(ngeom,) bool: the geoms of ``ancestor``'s body and of its descendants."""
-    return np.array([descends(model, int(model.geom_bodyid[g]), ancestor) for g in range(model.ngeom)], dtype=bool)
+    return np.array([is_descendant(model, int(model.geom_bodyid[g]), ancestor) for g in range(model.ngeom)], dtype=bool)
 
 
 def handle_geom_mask(model: mujoco.MjModel, obj: Articulated, idx: JointIndex) -> np.ndarray:
