@@ -19,14 +19,16 @@ import torch
 def export(src: Path, dst: Path, command: str) -> dict:
     d = torch.load(src, map_location="cpu", weights_only=False)
     dst.parent.mkdir(parents=True, exist_ok=True)
-    torch.save({"model": d["ppo"]["model"], "iteration": d["iteration"]}, dst)
+    # A PPO run's checkpoint holds the optimiser too; an imitation student (planner.imitation) only the model.
+    weights = d["ppo"]["model"] if "ppo" in d else d["model"]
+    torch.save({"model": weights, "iteration": d["iteration"]}, dst)
     shutil.copyfile(src.parent / "config.json", dst.parent / "config.json")
     cfg = json.loads((src.parent / "config.json").read_text())
     meta = {
         "command": command,
         "seed": cfg["seed"],
         "iteration": int(d["iteration"]),
-        "wall_clock_s": float(d["extra"].get("wall_s", 0.0)),
+        "wall_clock_s": float(d.get("extra", {}).get("wall_s", 0.0)),
         "env_steps": int(d["iteration"]) * cfg["num_workers"] * cfg["envs_per_worker"] * cfg["num_steps_per_env"],
         "machine": f"{platform.machine()} CPU, {torch.get_num_threads()} torch threads, 2 cores (shared)",
         "source": str(src),

@@ -46,6 +46,11 @@ from openheart.errors import ConfigError
 from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
+from planner.teacher import FeedbackTeacher, Privileged
+
+#: ``scripted``: :class:`planner.scripted.ScriptedPlanner` (a phase clock, perception only);
+#: ``feedback``: :class:`planner.teacher.FeedbackTeacher` (state feedback, privileged facts).
+TEACHERS = ("scripted", "feedback")
 
 
 class DaggerPlanner:
@@ -60,10 +65,15 @@ class DaggerPlanner:
 
     control_dt_s = 0.02
 
-    def __init__(self, student: LearnedPlanner, beta: float) -> None:
+    def __init__(self, student: LearnedPlanner, beta: float, teacher: str = "scripted") -> None:
         if not 0.0 <= beta <= 1.0:
             raise ConfigError(f"beta must lie in [0, 1], got {beta}")
-        self.student, self.expert, self.beta = student, ScriptedPlanner("handle"), beta
+        if teacher not in TEACHERS:
+            raise ConfigError(f"unknown teacher {teacher!r}; choose one of {', '.join(TEACHERS)}")
+        self.student, self.beta, self.teacher = student, beta, teacher
+        self.expert: ScriptedPlanner | FeedbackTeacher = (
+            ScriptedPlanner("handle") if teacher == "scripted" else FeedbackTeacher()
+        )
         self.expert_drives = True
         self.inputs: list[np.ndarray] = []
         self.labels: list[np.ndarray] = []
@@ -79,11 +89,21 @@ class DaggerPlanner:
         self.expert_drives = bool(np.random.default_rng(seed + 7).random() < self.beta)
         self.inputs, self.labels, self.clipped = [], [], 0
 
+    def see_privileged(self, priv: Privileged) -> None:
+        """Simulator facts for the feedback teacher (the student never sees them)."""
+        if isinstance(self.expert, FeedbackTeacher):
+            self.expert.see_privileged(priv)
+
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.student.observation(state, perception)
-        if not self.expert_drives:
-            self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
-        label, clipped = command_to_action(self.expert.act(state, perception))
+        if isinstance(self.expert, FeedbackTeacher):
+            # The teacher reads the gripper command that was sent, whoever sent it.
+            expert_cmd = self.expert.act(state, perception, prev_close=bool(self.student.features.prev_action[9] > 0))
+        else:
+            if not self.expert_drives:
+                self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
+            expert_cmd = self.expert.act(state, perception)
+        label, clipped = command_to_action(expert_cmd)
         own = self.student.decide(obs)
         self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
@@ -127,11 +147,12 @@ class EpisodeData:
 _w: dict[str, Any] = {}
 
 
-def _init(checkpoint: str, beta: float, split: str) -> None:
+def _init(checkpoint: str, beta: float, split: str, teacher: str) -> None:
     from planner.articulated import list_objects
 
     torch.set_num_threads(1)
-    _w.update(planner=DaggerPlanner(LearnedPlanner.from_checkpoint(checkpoint), beta), objs=list_objects(split))
+    student = LearnedPlanner.from_checkpoint(checkpoint)
+    _w.update(planner=DaggerPlanner(student, beta, teacher), objs=list_objects(split))
 
 
 def _episode(job: tuple[int, int, str]) -> EpisodeData:
@@ -154,7 +175,9 @@ def _episode(job: tuple[int, int, str]) -> EpisodeData:
     )
 
 
-def collect(checkpoint: Path, rnd: Round, split: str, seed: int, workers: int) -> list[EpisodeData]:
+def collect(
+    checkpoint: Path, rnd: Round, split: str, seed: int, workers: int, teacher: str = "scripted"
+) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes."""
     from tqdm import tqdm
 
@@ -165,7 +188,7 @@ def collect(checkpoint: Path, rnd: Round, split: str, seed: int, workers: int) -
     jobs = [(i, episode_seed(seed, i, e), rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
-    with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split)) as pool:
+    with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split, teacher)) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
             bar.update(1)
@@ -228,6 +251,8 @@ def run(
     epochs: int = 30,
     lr: float = 1e-3,
     action_std: float | None = None,
+    teacher: str = "scripted",
+    batch: int = 2048,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``."""
     torch.manual_seed(seed)
@@ -239,14 +264,14 @@ def run(
     save_student(model, config_json, ckpt)
     pool_x: list[np.ndarray] = []
     pool_y: list[np.ndarray] = []
-    report: dict[str, Any] = {"init": str(init), "seed": seed, "rounds": []}
+    report: dict[str, Any] = {"init": str(init), "seed": seed, "teacher": teacher, "rounds": []}
     for k, rnd in enumerate(rounds):
-        data = collect(ckpt, rnd, split, seed + k, workers)
+        data = collect(ckpt, rnd, split, seed + k, workers, teacher)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         x = torch.from_numpy(np.concatenate(pool_x))
         y = torch.from_numpy(np.concatenate(pool_y))
-        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k)
+        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch)
         if action_std is not None:
             with torch.no_grad():
                 model.log_std.fill_(float(np.log(action_std)))
@@ -290,7 +315,14 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--workers", type=int, default=2)
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--batch", type=int, default=2048, help="fitting mini-batch size")
     p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
+    p.add_argument(
+        "--teacher",
+        choices=TEACHERS,
+        default="feedback",
+        help="feedback: state-feedback teacher (planner.teacher); scripted: the phase-clock scripted planner",
+    )
     a = p.parse_args(argv)
     run(
         a.init,
@@ -302,6 +334,8 @@ def main(argv: list[str] | None = None) -> None:
         a.epochs,
         a.lr,
         a.action_std,
+        a.teacher,
+        a.batch,
     )
 
 

@@ -15,9 +15,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--low-level", choices=("qp", "ideal"), default="qp", help="qp: full legged stack")
     p.add_argument(
         "--planner",
-        choices=("learned", "scripted"),
+        choices=("learned", "scripted", "teacher"),
         default="learned",
-        help="learned: the PPO planner; scripted: approach, grasp and pull straight back (a baseline)",
+        help="learned: the PPO planner; scripted: approach, grasp and pull straight back (a baseline); "
+        "teacher: the state-feedback imitation teacher, which reads simulator facts (a reference, not deployable)",
     )
     p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
     p.add_argument(
@@ -65,13 +66,15 @@ def _eval(args: argparse.Namespace) -> int:
         seed=args.seed,
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
     )
-    if args.planner == "scripted":
+    if args.planner in ("scripted", "teacher"):
         if args.checkpoint is not None or args.stochastic:
             raise SystemExit("--checkpoint and --stochastic apply to --planner learned only")
         from planner.scripted import ScriptedPlanner
+        from planner.teacher import FeedbackTeacher
 
-        out = evaluate(cfg, partial(ScriptedPlanner, "handle"), progress=not args.json, workers=args.workers)
-        out["planner"] = "scripted"
+        make_fixed = partial(ScriptedPlanner, "handle") if args.planner == "scripted" else FeedbackTeacher
+        out = evaluate(cfg, make_fixed, progress=not args.json, workers=args.workers)
+        out["planner"] = args.planner
     else:
         ckpt = args.checkpoint or DEFAULT_CHECKPOINT
         LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint

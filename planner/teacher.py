@@ -1,0 +1,265 @@
+"""A state-feedback teacher: a command that is a function of the state, for imitation (DAgger).
+
+The scripted planner (:mod:`planner.scripted`) follows a phase clock: its EE target moves
+along a trajectory timed by the planner itself, which an actor fitted to it cannot observe
+(docs/planner.md, "Imitating the scripted planner"). This teacher keeps no clock. Each step it
+reads the situation from the state, and from privileged simulator facts that the actor sees
+only through its estimates:
+
+* **holding** (gripper closed, EE at the handle, both fingers on the handle's geoms or the
+  fingers come to rest): pull, with an EE target ``pull_lead_m`` ahead of the handle along the handle's current opening direction (ground truth; the actor has ArtIEst's
+  alpha_mix, the vector to the joint axis, for it), and back the base up once the arm has drawn in;
+* **closed but not holding** (a slip, or closed on nothing): open the gripper and back off;
+* **far from the stand-off** (and the EE away from the handle): walk there, EE at its default;
+* otherwise **reach**: an EE target on the way to a point ``pre_grasp_m`` in front of the
+  handle, then onto the handle once the EE is on the handle's normal line; close the gripper
+  once it is there. Within ``lead_m`` of the goal the target is the goal itself (plus a small
+  correction for the low level's steady error), farther away a point ``lead_m`` toward it.
+
+Every label is thus a goal the actor sees (SAFE handle points, the EE-to-handle vector,
+alpha_mix) or a point on the way to it, so fitting it does not reduce to copying the previous
+command, and a fitting error does not carry the next label with it. Without privileged facts (:meth:`FeedbackTeacher.see_privileged` never called) the
+teacher uses the handle where the perception puts it, pulls along the panel normal and reads
+a grasp from the fingers alone.
+
+``openheart eval --planner teacher --low-level ideal`` measures the teacher itself.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
+from planner.kinematics import arm_kinematics
+from planner.observations import ARM_Q_IN_JOINTS
+from planner.rotations import quat_to_matrix
+from planner.scripted import HandleFrame, handle_frame
+from robots import spec
+
+
+@dataclass(frozen=True)
+class TeacherConfig:
+    """Attributes:
+    standoff_m: base distance in front of the handle while manipulating [m].
+    walk_gain_per_s: base velocity per unit error [1/s] (and yaw rate per rad).
+    max_speed_mps: base speed limit [m/s]; max_yaw_rate_rps: [rad/s].
+    walk_tol_m, walk_tol_rad: the base walks when farther than this from the stand-off.
+    settle_tol_m, settle_tol_rad: ... and once walking, stops only within these.
+    reach_m: the base does not walk while the EE is within this of the handle [m].
+    creep_mps, creep_yaw_rps: base speed limits while reaching (the base keeps closing on the
+        stand-off) [m/s], [rad/s].
+    lead_m: while reaching, the EE target is the goal once the measured EE is within this of
+        it, and a point this far toward it otherwise [m].
+    correction_m: near the goal, the target lies beyond it by the EE's remaining error, up to
+        this, so a low level's steady tracking error shrinks [m].
+    pull_lead_m: EE target lead along the opening direction while pulling, ahead of the
+        handle (of the measured EE without privileged facts) [m].
+    pre_grasp_m: pre-grasp point this far out from the handle [m].
+    lateral_tol_m: the EE moves onto the handle once this close to its normal line [m].
+    close_m, close_across_m: the gripper closes once the EE is this close to the handle, along
+        the normal and across it [m].
+    depth_m: the grasp point lies this far behind the handle centre [m].
+    hold_m: with the gripper closed, an EE farther than this from the handle has slipped [m].
+    settle_mps: finger speed below which closing fingers count as resting [m/s].
+    back_up_x_m: while pulling, the base backs up once the EE is nearer than this in front of
+        the base (heading frame) [m]; back_up_mps: at this speed.
+    """
+
+    standoff_m: float = 0.50
+    walk_gain_per_s: float = 1.5
+    max_speed_mps: tuple[float, float] = (0.5, 0.3)
+    max_yaw_rate_rps: float = 0.8
+    walk_tol_m: float = 0.12
+    walk_tol_rad: float = 0.25
+    settle_tol_m: float = 0.05
+    settle_tol_rad: float = 0.1
+    reach_m: float = 0.20
+    creep_mps: float = 0.08
+    creep_yaw_rps: float = 0.2
+    lead_m: float = 0.15
+    pull_lead_m: float = 0.06
+    pre_grasp_m: float = 0.10
+    correction_m: float = 0.02
+    lateral_tol_m: float = 0.02
+    close_m: float = 0.007
+    close_across_m: float = 0.012
+    depth_m: float = 0.004
+    hold_m: float = 0.06
+    settle_mps: float = 0.01
+    back_up_x_m: float = 0.35
+    back_up_mps: float = 0.15
+
+
+@dataclass(frozen=True)
+class Privileged:
+    """Simulator facts the teacher may use (world frame).
+
+    Attributes:
+        handle_centre: (3,) the handle cuboid's centre now.
+        rotation: (3, 3) the moving part's rotation since its closed pose.
+        opening_dir: (3,) unit direction the handle centre moves in as the part opens (ground
+            truth; the actor infers it from ArtIEst's alpha_mix, the vector to the joint axis).
+        on_handle: both fingers touch the handle's geoms.
+    """
+
+    handle_centre: np.ndarray
+    rotation: np.ndarray
+    opening_dir: np.ndarray
+    on_handle: bool
+
+
+def privileged_view(obj: object, data: object, idx: object, contacts: object) -> Privileged:
+    """:class:`Privileged` from an :class:`planner.articulated.Articulated` in MuJoCo."""
+    from planner.articulated import REVOLUTE, handle_center_now, motion_of
+
+    rot, _ = motion_of(obj, data, idx)  # type: ignore[arg-type]
+    left, right, _ = contacts(data)  # type: ignore[operator]
+    centre = handle_center_now(obj, data, idx)  # type: ignore[arg-type]
+    axis = np.array(data.xaxis[idx.joint])  # type: ignore[attr-defined]
+    if obj.joint_type == REVOLUTE:  # type: ignore[attr-defined]
+        v = np.cross(axis, centre - np.array(data.xanchor[idx.joint]))  # type: ignore[attr-defined]
+    else:
+        v = axis
+    v = obj.open_sign * v / max(float(np.linalg.norm(v)), 1e-9)  # type: ignore[attr-defined]
+    return Privileged(centre, rot, v, bool(left and right))
+
+
+def _yaw(quat_xyzw: np.ndarray) -> float:
+    return float(Rotation.from_quat(quat_xyzw).as_euler("ZYX")[0])
+
+
+def _wrap(a: float) -> float:
+    return (a + math.pi) % (2 * math.pi) - math.pi
+
+
+def _toward(src: np.ndarray, goal: np.ndarray, max_m: float, correction_m: float = 0.0) -> np.ndarray:
+    """A point ``max_m`` from ``src`` toward ``goal``; once within that, ``goal`` itself, moved on
+    by the remaining error up to ``correction_m`` (so a steady tracking error shrinks)."""
+    d = goal - src
+    n = float(np.linalg.norm(d))
+    if n > max_m:
+        return src + d * (max_m / n)
+    return goal + (d if n <= correction_m else d * (correction_m / n))
+
+
+class FeedbackTeacher:
+    """Implements :class:`openheart.contracts.Planner` (privileged facts through :meth:`see_privileged`).
+
+    Attributes:
+        mode: the last step's situation (``walk``, ``reach``, ``close``, ``pull``, ``release``).
+    """
+
+    control_dt_s = 0.02
+
+    def __init__(self, config: TeacherConfig | None = None) -> None:
+        self.config = config or TeacherConfig()
+        self.kin = arm_kinematics()
+        self.handle: HandleFrame | None = None
+        self.mode = "stand"
+        self._priv: Privileged | None = None
+        self._prev_close = False
+        self._prev_finger_m: float | None = None
+        self._walking = True
+        self._seq = 0
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        del seed  # deterministic
+        has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
+        self.handle = handle_frame(perception) if has_object else None
+        self._priv, self._prev_close, self._prev_finger_m = None, False, None
+        self._walking, self._seq, self.mode = True, 0, "stand"
+
+    def see_privileged(self, priv: Privileged) -> None:
+        """This step's privileged facts (call before :meth:`act`)."""
+        self._priv = priv
+
+    def ee_world(self, state: RobotState) -> np.ndarray:
+        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        return np.asarray(state.base_pos_world) + quat_to_matrix(state.base_quat_xyzw) @ p_b
+
+    def act(self, state: RobotState, perception: ObjectPerception, prev_close: bool | None = None) -> Command:
+        """This step's command; ``prev_close``: the gripper command last sent, when another
+        planner sent it (DAgger); otherwise the teacher's own."""
+        self._seq += 1
+        if prev_close is not None:
+            self._prev_close = prev_close
+        if self.handle is None:
+            self.mode = "stand"
+            return self._out(Command.default(), state)
+        cfg, h, priv = self.config, self.handle, self._priv
+        hc = h.centre if priv is None else priv.handle_centre
+        rot = np.eye(3) if priv is None else priv.rotation
+        normal = rot @ h.normal
+        pull_dir = normal if priv is None else priv.opening_dir
+        grasp_rot = HandleFrame(hc, normal, rot @ h.long_axis).grasp_rotation()
+
+        # The state's odometry, fresher than the perception's 10 Hz copy of it.
+        yaw = _yaw(np.asarray(state.base_quat_xyzw))
+        c, s = math.cos(yaw), math.sin(yaw)
+        r_wh = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        base = np.asarray(state.base_pos_world, dtype=float)
+        ee = self.ee_world(state)
+        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        finger_speed = 0.0 if self._prev_finger_m is None else abs(finger - self._prev_finger_m) / self.control_dt_s
+        self._prev_finger_m = finger
+        to_handle = float(np.linalg.norm(ee - hc))
+
+        base_vel = np.zeros(3)
+        close = False
+        ee_goal = ee
+        quat_w = grasp_rot
+        if self._prev_close and to_handle < cfg.hold_m:
+            on = priv.on_handle if priv is not None else False
+            holding = self.mode == "pull" or on or finger_speed < cfg.settle_mps
+            close = True
+            if holding:
+                self.mode = "pull"
+                ee_goal = (ee if priv is None else hc) + cfg.pull_lead_m * pull_dir
+                if (r_wh.T @ (ee - base))[0] < cfg.back_up_x_m:
+                    base_vel[0] = -cfg.back_up_mps
+            else:
+                self.mode = "close"
+                ee_goal = _toward(ee, hc - cfg.depth_m * normal, cfg.lead_m, cfg.correction_m)
+        elif self._prev_close:
+            self.mode = "release"
+            ee_goal = _toward(ee, hc + cfg.pre_grasp_m * normal, cfg.lead_m)
+        else:
+            goal_xy = (hc + cfg.standoff_m * normal)[:2]
+            err_h = r_wh.T @ np.array([goal_xy[0] - base[0], goal_xy[1] - base[1], 0.0])
+            err_yaw = _wrap(math.atan2(-normal[1], -normal[0]) - yaw)
+            dist = float(np.linalg.norm(err_h[:2]))
+            if self._walking:
+                self._walking = dist > cfg.settle_tol_m or abs(err_yaw) > cfg.settle_tol_rad
+            else:
+                self._walking = to_handle > cfg.reach_m and (dist > cfg.walk_tol_m or abs(err_yaw) > cfg.walk_tol_rad)
+            if self._walking:
+                self.mode = "walk"
+                lim = np.asarray(cfg.max_speed_mps)
+                speed = np.clip(cfg.walk_gain_per_s * err_h[:2], -lim, lim)
+                yaw_rate = float(np.clip(cfg.walk_gain_per_s * err_yaw, -cfg.max_yaw_rate_rps, cfg.max_yaw_rate_rps))
+                base_vel = np.array([speed[0], speed[1], yaw_rate])
+                ee_goal = base + r_wh @ np.asarray(DEFAULT_EE_POS_M)
+                quat_w = r_wh
+            else:
+                self.mode = "reach"
+                # Keep closing on the stand-off, slowly, so the arm is not left at its reach.
+                speed = np.clip(cfg.walk_gain_per_s * err_h[:2], -cfg.creep_mps, cfg.creep_mps)
+                yaw_rate = float(np.clip(cfg.walk_gain_per_s * err_yaw, -cfg.creep_yaw_rps, cfg.creep_yaw_rps))
+                base_vel = np.array([speed[0], speed[1], yaw_rate])
+                e = ee - hc
+                lateral = float(np.linalg.norm(e - (e @ normal) * normal))
+                goal = hc - cfg.depth_m * normal if lateral < cfg.lateral_tol_m else hc + cfg.pre_grasp_m * normal
+                ee_goal = _toward(ee, goal, cfg.lead_m, cfg.correction_m)
+                if abs(e @ normal) < cfg.close_m and lateral < cfg.close_across_m:
+                    self.mode, close = "close", True
+        self._prev_close = close
+        ee_h = r_wh.T @ (ee_goal - base)
+        quat_h = Rotation.from_matrix(r_wh.T @ quat_w).as_quat()
+        return self._out(Command(ee_h, quat_h, base_vel, close), state)
+
+    def _out(self, c: Command, state: RobotState) -> Command:
+        return Command(c.ee_pos_m, c.ee_quat_xyzw, c.base_vel, c.gripper_close, seq=self._seq, stamp_s=state.stamp_s)

@@ -1,0 +1,104 @@
+"""The state-feedback imitation teacher: it opens objects, its labels follow the measured state."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from openheart.contracts import Command, ObjectPerception
+from openheart.errors import ConfigError
+from planner.teacher import FeedbackTeacher, TeacherConfig
+
+
+def _by_name(split: str, name: str):
+    from planner.articulated import list_objects
+
+    return next(o for o in list_objects(split) if o.name == name)
+
+
+class _Recorder(FeedbackTeacher):
+    """Keeps each step's situation, command and measured EE (heading frame)."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.modes: list[str] = []
+        self.commands: list[Command] = []
+        self.ee_heading: list[np.ndarray] = []
+
+    def act(self, state, perception, prev_close=None):
+        from planner.observations import heading_rotation
+        from planner.rotations import yaw_of_quat
+
+        c = super().act(state, perception, prev_close)
+        r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))
+        self.modes.append(self.mode)
+        self.commands.append(c)
+        self.ee_heading.append(r_wh.T @ (self.ee_world(state) - state.base_pos_world))
+        return c
+
+
+def test_the_teacher_walks_reaches_grasps_and_opens_a_drawer_on_the_tracker() -> None:
+    from openheart.evaluation import run_episode
+
+    t = _Recorder()
+    res = run_episode(_by_name("train", "train_13_drawer_handle"), t, "ideal", seed=3)
+    assert res.success and res.open_fraction > 0.5
+    # The situations come in the order of the task, read from the state alone.
+    firsts = [t.modes.index(m) for m in ("walk", "reach", "close", "pull")]
+    assert firsts == sorted(firsts) and firsts[0] == 0
+    cfg = TeacherConfig()
+    for m, c, ee in zip(t.modes, t.commands, t.ee_heading, strict=True):
+        step = float(np.linalg.norm(np.asarray(c.ee_pos_m) - ee))
+        if m == "reach":  # a bounded step from the measured EE, not a trajectory of its own
+            assert step <= cfg.lead_m + cfg.correction_m + 1e-9
+        if m == "pull":  # about a lead ahead of the EE, which holds the handle
+            assert step < cfg.pull_lead_m + cfg.hold_m
+            assert c.gripper_close
+        if m in ("walk", "reach"):
+            assert not c.gripper_close
+
+
+def test_without_an_object_it_stands_and_without_privileged_facts_it_uses_the_perception() -> None:
+    from openheart.contracts import RobotState
+    from openheart.evaluation import _perception
+    from robots.loaders import standing_configuration
+
+    q = standing_configuration()
+    state = RobotState(0.0, q, np.zeros(26))
+    empty = ObjectPerception(np.zeros((8, 3)), np.zeros((8, 3)), q[:3].copy(), q[3:7].copy(), 0.0)
+    t = FeedbackTeacher()
+    t.reset(state, empty, 0)
+    assert t.act(state, empty).base_vel.tolist() == [0.0, 0.0, 0.0] and t.mode == "stand"
+
+    obj = _by_name("train", "train_12_drawer_bar")
+    perception = _perception(obj, state, 0.0)
+    t.reset(state, perception, 0)
+    c = t.act(state, perception)  # no see_privileged: the handle where the perception has it
+    assert t.mode == "walk" and np.linalg.norm(c.base_vel[:2]) > 0.1 and not c.gripper_close
+
+
+def test_dagger_with_the_feedback_teacher_records_state_feedback_labels() -> None:
+    from openheart.evaluation import run_episode
+    from planner.imitation import DaggerPlanner
+    from planner.policy import LearnedPlanner
+
+    p = DaggerPlanner(LearnedPlanner.from_checkpoint(), beta=0.0, teacher="feedback")
+    run_episode(_by_name("train", "train_13_drawer_handle"), p, "ideal", seed=3, episode_s=1.0)
+    assert not p.expert_drives  # the student drove; the teacher labelled every step
+    y = np.stack(p.labels)
+    assert y.shape == (50, 10) and np.all(np.abs(y) <= 1.0)
+    assert p.expert._priv is not None  # the episode handed the teacher its privileged facts
+
+    with pytest.raises(ConfigError):
+        DaggerPlanner(p.student, beta=0.5, teacher="oracle")
+
+
+def test_targets_lead_toward_the_goal_and_correct_a_steady_error_near_it() -> None:
+    from planner.teacher import _toward
+
+    goal = np.array([1.0, 0.0, 0.0])
+    np.testing.assert_allclose(_toward(np.zeros(3), goal, 0.15, 0.02), [0.15, 0.0, 0.0])
+    # Within the lead: the goal, pushed on by the remaining error, at most correction_m.
+    np.testing.assert_allclose(_toward(np.array([0.99, 0.0, 0.0]), goal, 0.15, 0.02), [1.01, 0.0, 0.0])
+    np.testing.assert_allclose(_toward(np.array([0.9, 0.0, 0.0]), goal, 0.15, 0.02), [1.02, 0.0, 0.0])
+    np.testing.assert_allclose(_toward(np.array([0.9, 0.0, 0.0]), goal, 0.15), goal)
