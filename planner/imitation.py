@@ -77,6 +77,10 @@ class DaggerPlanner:
         self.expert_drives = True
         self.inputs: list[np.ndarray] = []
         self.labels: list[np.ndarray] = []
+        self.weights: list[float] = []
+        #: Fitting weight of the labels the feedback teacher gives while reaching for and
+        #: closing on the handle: the few steps that need centimetre precision.
+        self.grasp_weight = 1.0
         self.clipped = 0
 
     @property
@@ -87,7 +91,7 @@ class DaggerPlanner:
         self.student.reset(state, perception, seed)
         self.expert.reset(state, perception, seed)
         self.expert_drives = bool(np.random.default_rng(seed + 7).random() < self.beta)
-        self.inputs, self.labels, self.clipped = [], [], 0
+        self.inputs, self.labels, self.weights, self.clipped = [], [], [], 0
 
     def see_privileged(self, priv: Privileged) -> None:
         """Simulator facts for the feedback teacher (the student never sees them)."""
@@ -104,6 +108,8 @@ class DaggerPlanner:
                 self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
             expert_cmd = self.expert.act(state, perception)
         label, clipped = command_to_action(expert_cmd)
+        grasping = isinstance(self.expert, FeedbackTeacher) and self.expert.mode in ("reach", "close")
+        self.weights.append(self.grasp_weight if grasping else 1.0)
         own = self.student.decide(obs)
         self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
@@ -142,17 +148,20 @@ class EpisodeData:
     clipped: int
     inputs: np.ndarray = field(repr=False)
     labels: np.ndarray = field(repr=False)
+    weights: np.ndarray = field(repr=False)
 
 
 _w: dict[str, Any] = {}
 
 
-def _init(checkpoint: str, beta: float, split: str, teacher: str) -> None:
+def _init(checkpoint: str, beta: float, split: str, teacher: str, grasp_weight: float) -> None:
     from planner.articulated import list_objects
 
     torch.set_num_threads(1)
     student = LearnedPlanner.from_checkpoint(checkpoint)
-    _w.update(planner=DaggerPlanner(student, beta, teacher), objs=list_objects(split))
+    planner = DaggerPlanner(student, beta, teacher)
+    planner.grasp_weight = grasp_weight
+    _w.update(planner=planner, objs=list_objects(split))
 
 
 def _episode(job: tuple[int, int, str]) -> EpisodeData:
@@ -172,11 +181,18 @@ def _episode(job: tuple[int, int, str]) -> EpisodeData:
         p.clipped,
         np.stack(p.inputs),
         np.stack(p.labels),
+        np.asarray(p.weights, dtype=np.float32),
     )
 
 
 def collect(
-    checkpoint: Path, rnd: Round, split: str, seed: int, workers: int, teacher: str = "scripted"
+    checkpoint: Path,
+    rnd: Round,
+    split: str,
+    seed: int,
+    workers: int,
+    teacher: str = "scripted",
+    grasp_weight: float = 1.0,
 ) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes."""
     from tqdm import tqdm
@@ -188,7 +204,9 @@ def collect(
     jobs = [(i, episode_seed(seed, i, e), rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
-    with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split, teacher)) as pool:
+    with mp.get_context("spawn").Pool(
+        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight)
+    ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
             bar.update(1)
@@ -205,10 +223,13 @@ def fit_actor(
     lr: float,
     seed: int,
     batch: int = 2048,
+    weights: torch.Tensor | None = None,
 ) -> dict[str, float]:
-    """Fit ``actor`` (input -> action mean) to ``labels`` by MSE; returns train and held-out loss."""
+    """Fit ``actor`` (input -> action mean) to ``labels`` by MSE, each sample weighted by
+    ``weights`` (default 1); returns the train and held-out (unweighted) loss."""
     g = torch.Generator().manual_seed(seed)
     n = len(inputs)
+    w_all = torch.ones(n) if weights is None else weights.float()
     perm = torch.randperm(n, generator=g)
     n_val = max(1, n // 20)
     val, tr = perm[:n_val], perm[n_val:]
@@ -219,11 +240,13 @@ def fit_actor(
         total = 0.0
         for k in range(0, len(order), batch):
             idx = order[k : k + batch]
-            loss = torch.nn.functional.mse_loss(actor(inputs[idx]), labels[idx])
+            w = w_all[idx]
+            per_sample = ((actor(inputs[idx]) - labels[idx]) ** 2).mean(-1)
+            loss = (w * per_sample).sum() / w.sum()
             opt.zero_grad()
             loss.backward()
             opt.step()
-            total += float(loss.detach()) * len(idx)
+            total += float(per_sample.detach().sum())
         loss_tr = total / len(order)
     with torch.no_grad():
         loss_val = float(torch.nn.functional.mse_loss(actor(inputs[val]), labels[val]))
@@ -253,6 +276,7 @@ def run(
     action_std: float | None = None,
     teacher: str = "scripted",
     batch: int = 2048,
+    grasp_weight: float = 1.0,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``."""
     torch.manual_seed(seed)
@@ -264,14 +288,25 @@ def run(
     save_student(model, config_json, ckpt)
     pool_x: list[np.ndarray] = []
     pool_y: list[np.ndarray] = []
-    report: dict[str, Any] = {"init": str(init), "seed": seed, "teacher": teacher, "rounds": []}
+    pool_w: list[np.ndarray] = []
+    report: dict[str, Any] = {
+        "init": str(init),
+        "seed": seed,
+        "teacher": teacher,
+        "epochs": epochs,
+        "batch": batch,
+        "grasp_weight": grasp_weight,
+        "rounds": [],
+    }
     for k, rnd in enumerate(rounds):
-        data = collect(ckpt, rnd, split, seed + k, workers, teacher)
+        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
+        pool_w += [d.weights for d in data]
         x = torch.from_numpy(np.concatenate(pool_x))
         y = torch.from_numpy(np.concatenate(pool_y))
-        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch)
+        w = torch.from_numpy(np.concatenate(pool_w))
+        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch, w)
         if action_std is not None:
             with torch.no_grad():
                 model.log_std.fill_(float(np.log(action_std)))
@@ -316,6 +351,12 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--epochs", type=int, default=30)
     p.add_argument("--lr", type=float, default=1e-3)
     p.add_argument("--batch", type=int, default=2048, help="fitting mini-batch size")
+    p.add_argument(
+        "--grasp-weight",
+        type=float,
+        default=1.0,
+        help="fitting weight of the feedback teacher's reach and close labels (the steps that need precision)",
+    )
     p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
     p.add_argument(
         "--teacher",
@@ -336,6 +377,7 @@ def main(argv: list[str] | None = None) -> None:
         a.action_std,
         a.teacher,
         a.batch,
+        a.grasp_weight,
     )
 
 

@@ -12,8 +12,8 @@ only through its estimates:
 * **closed but not holding** (a slip, or closed on nothing): open the gripper and back off;
 * **far from the stand-off** (and the EE away from the handle): walk there, EE at its default;
 * otherwise **reach**: an EE target on the way to a point ``pre_grasp_m`` in front of the
-  handle, then onto the handle once the EE is on the handle's normal line; close the gripper
-  once it is there. Within ``lead_m`` of the goal the target is the goal itself (plus a small
+  handle, closing in on the handle as the EE comes onto the handle's normal line (a funnel);
+  close the gripper once it is there. Within ``lead_m`` of the goal the target is the goal itself (plus a small
   correction for the low level's steady error), farther away a point ``lead_m`` toward it.
 
 Every label is thus a goal the actor sees (SAFE handle points, the EE-to-handle vector,
@@ -59,7 +59,8 @@ class TeacherConfig:
     pull_lead_m: EE target lead along the opening direction while pulling, ahead of the
         handle (of the measured EE without privileged facts) [m].
     pre_grasp_m: pre-grasp point this far out from the handle [m].
-    lateral_tol_m: the EE moves onto the handle once this close to its normal line [m].
+    funnel_slope: while reaching, the goal lies this many times the EE's distance from the
+        handle's normal line out along it (up to ``pre_grasp_m``).
     close_m, close_across_m: the gripper closes once the EE is this close to the handle, along
         the normal and across it [m].
     depth_m: the grasp point lies this far behind the handle centre [m].
@@ -83,9 +84,9 @@ class TeacherConfig:
     lead_m: float = 0.15
     pull_lead_m: float = 0.06
     pre_grasp_m: float = 0.10
-    correction_m: float = 0.02
-    lateral_tol_m: float = 0.02
-    close_m: float = 0.007
+    correction_m: float = 0.05
+    funnel_slope: float = 2.0
+    close_m: float = 0.008
     close_across_m: float = 0.012
     depth_m: float = 0.004
     hold_m: float = 0.06
@@ -252,7 +253,11 @@ class FeedbackTeacher:
                 base_vel = np.array([speed[0], speed[1], yaw_rate])
                 e = ee - hc
                 lateral = float(np.linalg.norm(e - (e @ normal) * normal))
-                goal = hc - cfg.depth_m * normal if lateral < cfg.lateral_tol_m else hc + cfg.pre_grasp_m * normal
+                # A funnel onto the handle: the goal lies on the handle's normal line, out from the
+                # handle by funnel_slope x the EE's distance from that line (at most pre_grasp_m).
+                # Continuous in the state, so a fitted actor need not resolve a switch.
+                out = min(cfg.pre_grasp_m, cfg.funnel_slope * lateral) - cfg.depth_m
+                goal = hc + out * normal
                 ee_goal = _toward(ee, goal, cfg.lead_m, cfg.correction_m)
                 if abs(e @ normal) < cfg.close_m and lateral < cfg.close_across_m:
                     self.mode, close = "close", True

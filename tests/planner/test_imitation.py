@@ -73,3 +73,15 @@ def test_dagger_planner_records_scripted_labels_on_the_tracker():
 
     with pytest.raises(ConfigError):
         DaggerPlanner(p.student, beta=1.5)
+
+
+def test_fit_actor_weights_samples():
+    # One input, two conflicting labels: the weighted MSE is least at the weighted mean,
+    # (3 * 1 + 1 * -1) / 4 = 0.5.
+    torch.manual_seed(0)
+    actor = torch.nn.Linear(1, 1)
+    x = torch.ones(400, 1)
+    y = torch.cat([torch.ones(200, 1), -torch.ones(200, 1)])
+    w = torch.cat([torch.full((200,), 3.0), torch.ones(200)])
+    fit_actor(actor, x, y, epochs=300, lr=1e-2, seed=0, batch=400, weights=w)
+    assert float(actor(torch.ones(1, 1))) == pytest.approx(0.5, abs=0.02)
