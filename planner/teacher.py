@@ -86,8 +86,8 @@ class TeacherConfig:
     pre_grasp_m: float = 0.10
     correction_m: float = 0.05
     funnel_slope: float = 2.0
-    close_m: float = 0.008
-    close_across_m: float = 0.012
+    close_m: float = 0.02
+    close_across_m: float = 0.03
     depth_m: float = 0.004
     hold_m: float = 0.06
     settle_mps: float = 0.01

@@ -55,6 +55,22 @@ def test_eval_cli_scripted_baseline(capsys) -> None:
     assert 0.0 <= out["success_rate"] <= 1.0
 
 
+def test_eval_cli_teacher_reference(capsys) -> None:
+    import json
+
+    import pytest
+
+    from openheart.cli import main
+
+    rc = main(["eval", "--planner", "teacher", "--low-level", "ideal", "--split", "train", "--objects", "1",
+               "--episodes", "1", "--json"])  # fmt: skip
+    assert rc == 0
+    out = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert out["planner"] == "teacher" and out["episodes"] == 1
+    with pytest.raises(SystemExit):  # it has no checkpoint
+        main(["eval", "--planner", "teacher", "--checkpoint", "x.pt", "--objects", "1", "--episodes", "1"])
+
+
 def test_eval_cli_rejects_loose_trunk_on_the_legged_robot() -> None:
     import pytest
 
