@@ -29,16 +29,22 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
 from planner.kinematics import arm_kinematics
-from planner.observations import ARM_Q_IN_JOINTS
-from planner.rotations import quat_to_matrix
+from planner.observations import ARM_Q_IN_JOINTS, heading_rotation
+from planner.rotations import quat_to_matrix, yaw_of_quat
 from planner.scripted import HandleFrame, handle_frame
 from robots import spec
+
+if TYPE_CHECKING:
+    import mujoco
+
+    from planner.articulated import Articulated, GraspContacts, JointIndex
 
 
 @dataclass(frozen=True)
@@ -113,24 +119,17 @@ class Privileged:
     on_handle: bool
 
 
-def privileged_view(obj: object, data: object, idx: object, contacts: object) -> Privileged:
-    """:class:`Privileged` from an :class:`planner.articulated.Articulated` in MuJoCo."""
+def privileged_view(obj: Articulated, data: mujoco.MjData, idx: JointIndex, contacts: GraspContacts) -> Privileged:
+    """:class:`Privileged` from an object in MuJoCo."""
     from planner.articulated import REVOLUTE, handle_center_now, motion_of
 
-    rot, _ = motion_of(obj, data, idx)  # type: ignore[arg-type]
-    left, right, _ = contacts(data)  # type: ignore[operator]
-    centre = handle_center_now(obj, data, idx)  # type: ignore[arg-type]
-    axis = np.array(data.xaxis[idx.joint])  # type: ignore[attr-defined]
-    if obj.joint_type == REVOLUTE:  # type: ignore[attr-defined]
-        v = np.cross(axis, centre - np.array(data.xanchor[idx.joint]))  # type: ignore[attr-defined]
-    else:
-        v = axis
-    v = obj.open_sign * v / max(float(np.linalg.norm(v)), 1e-9)  # type: ignore[attr-defined]
+    rot, _ = motion_of(obj, data, idx)
+    left, right, _ = contacts(data)
+    centre = handle_center_now(obj, data, idx)
+    axis = np.array(data.xaxis[idx.joint])
+    v = np.cross(axis, centre - np.array(data.xanchor[idx.joint])) if obj.joint_type == REVOLUTE else axis
+    v = obj.open_sign * v / max(float(np.linalg.norm(v)), 1e-9)
     return Privileged(centre, rot, v, bool(left and right))
-
-
-def _yaw(quat_xyzw: np.ndarray) -> float:
-    return float(Rotation.from_quat(quat_xyzw).as_euler("ZYX")[0])
 
 
 def _wrap(a: float) -> float:
@@ -199,9 +198,8 @@ class FeedbackTeacher:
         grasp_rot = HandleFrame(hc, normal, rot @ h.long_axis).grasp_rotation()
 
         # The state's odometry, fresher than the perception's 10 Hz copy of it.
-        yaw = _yaw(np.asarray(state.base_quat_xyzw))
-        c, s = math.cos(yaw), math.sin(yaw)
-        r_wh = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        yaw = yaw_of_quat(state.base_quat_xyzw)
+        r_wh = heading_rotation(yaw)
         base = np.asarray(state.base_pos_world, dtype=float)
         ee = self.ee_world(state)
         finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
