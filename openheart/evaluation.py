@@ -249,6 +249,8 @@ def run_episode(
     planner.reset(state, perception, seed)
     # A teacher for imitation (planner.teacher) may read simulator facts; no deployable planner does.
     see_privileged = getattr(planner, "see_privileged", None)
+    if see_privileged is not None:
+        from planner.teacher import privileged_view
     touched = in_contact = False
     regrasp = RegraspCounter(max(1, round(REGRASP_GAP_S / planner.control_dt_s)))
     last_odom = state.stamp_s
@@ -258,8 +260,6 @@ def run_episode(
             perception = _perception(obj, state, state.stamp_s)
             last_odom = state.stamp_s
         if see_privileged is not None:
-            from planner.teacher import privileged_view
-
             see_privileged(privileged_view(obj, data, jidx, contact))
         cmd = planner.act(state, perception)
         est = _estimate(planner)
