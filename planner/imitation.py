@@ -23,10 +23,10 @@ because the scripted command follows a phase clock the actor cannot observe, or,
 ``follow_sent``, is the previous command plus a step smaller than the fitting error. No
 checkpoint from it is committed.
 
-With ``--teacher feedback`` the labels come from :class:`planner.teacher.FeedbackTeacher`, a
-state-feedback teacher with privileged simulator facts (0.81 on the tracker). Its students reach
-to within 2-3 cm of the handle and stop there with the gripper open (0.00-0.03 success;
-docs/planner.md, "Stage 9").
+With ``--teacher feedback`` (the default) the labels come from
+:class:`planner.teacher.FeedbackTeacher`, a state-feedback teacher with privileged simulator
+facts (0.82 on the tracker). With its 2 / 3 cm close region the students close on the handle
+and pull (docs/planner.md, "Stage 9").
 
 ``python -m planner.imitation --init planner/checkpoints/planner.pt --out-dir runs/dagger
 --rounds ideal:1.0:4 ideal:0.5:4 qp:0.5:1 --teacher feedback``
