@@ -1,0 +1,133 @@
+"""Where does an actor fail? Trace it against the feedback teacher on the idealised tracker.
+
+``python -m planner.trace CHECKPOINT --objects train_13_drawer_handle train_07_up_handle --episodes 1``
+
+The actor drives; at every step the feedback teacher (:class:`planner.teacher.FeedbackTeacher`)
+reads the same state, with the gripper command the actor sent, and says what it would do. Per
+episode the trace reports the teacher's mode histogram over the actor's states (``walk``,
+``reach``, ``close``, ``pull``, ``release``), the closest and the final EE-to-handle distance
+(the median over the last 5 s), how often the actor's gripper is closed and agrees with the
+teacher's, and how often both fingers are on the handle. A student that parks in front of the
+handle shows ``reach`` to the end; one that reaches but does not close, ``close`` with a low
+agreement; one that closes in front of the bar, ``pull`` with the fingers off the handle.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections import Counter
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.errors import ConfigError
+from planner.policy import LearnedPlanner
+from planner.teacher import FeedbackTeacher, Privileged
+
+#: The final distance is the median over this many 50 Hz steps (5 s).
+FINAL_STEPS = 250
+
+
+@dataclass
+class Trace:
+    """One traced episode."""
+
+    object: str
+    seed: int
+    success: bool
+    open_fraction: float
+    modes: dict[str, int]
+    min_ee_to_handle_m: float
+    final_ee_to_handle_m: float
+    closed_fraction: float
+    gripper_agreement: float
+    on_handle_fraction: float
+
+
+class TracingPlanner:
+    """A :class:`LearnedPlanner` that drives, with the feedback teacher shadowing it."""
+
+    control_dt_s = 0.02
+
+    def __init__(self, student: LearnedPlanner) -> None:
+        self.student, self.teacher = student, FeedbackTeacher()
+        self.rows: list[tuple[str, float, bool, bool, bool]] = []
+        self._priv: Privileged | None = None
+
+    @property
+    def last_alpha_mix(self) -> np.ndarray:
+        return self.student.last_alpha_mix
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        self.student.reset(state, perception, seed)
+        self.teacher.reset(state, perception, seed)
+        self.rows, self._priv = [], None
+
+    def see_privileged(self, priv: Privileged) -> None:
+        self.teacher.see_privileged(priv)
+        self._priv = priv
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        prev_close = bool(self.student.features.prev_action[9] > 0)
+        expert = self.teacher.act(state, perception, prev_close=prev_close)
+        cmd = self.student.act(state, perception)
+        if self._priv is not None:
+            d = float(np.linalg.norm(self.teacher.ee_world(state) - self._priv.handle_centre))
+            self.rows.append((self.teacher.mode, d, cmd.gripper_close, expert.gripper_close, self._priv.on_handle))
+        return cmd
+
+
+def trace(checkpoint: Path, objects: list[str], episodes: int, split: str = "train", seed: int = 0) -> list[Trace]:
+    """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object."""
+    from openheart.evaluation import episode_seed, run_episode
+    from planner.articulated import list_objects
+
+    catalogue = {o.name: (i, o) for i, o in enumerate(list_objects(split))}
+    missing = [n for n in objects if n not in catalogue]
+    if missing:
+        raise ConfigError(f"not in the {split} split: {', '.join(missing)}")
+    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint))
+    out: list[Trace] = []
+    for name in objects:
+        i, obj = catalogue[name]
+        for e in range(episodes):
+            s = episode_seed(seed, i, e)
+            res = run_episode(obj, planner, "ideal", s)
+            rows = planner.rows
+            dist = np.array([r[1] for r in rows])
+            out.append(
+                Trace(
+                    name,
+                    s,
+                    bool(res.success),
+                    round(float(res.open_fraction), 3),
+                    dict(Counter(r[0] for r in rows)),
+                    round(float(dist.min()), 4),
+                    round(float(np.median(dist[-FINAL_STEPS:])), 4),
+                    round(float(np.mean([r[2] for r in rows])), 3),
+                    round(float(np.mean([r[2] == r[3] for r in rows])), 3),
+                    round(float(np.mean([r[4] for r in rows])), 3),
+                )
+            )
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("checkpoint", type=Path)
+    p.add_argument("--objects", nargs="+", required=True, help="object names, e.g. train_13_drawer_handle")
+    p.add_argument("--episodes", type=int, default=1)
+    p.add_argument("--split", default="train")
+    p.add_argument("--seed", type=int, default=0)
+    a = p.parse_args(argv)
+    rows: list[dict[str, Any]] = [asdict(t) for t in trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed)]
+    for r in rows:
+        print(json.dumps(r))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,34 @@
+"""planner.trace: the feedback teacher shadows an actor on the idealised tracker."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from openheart.errors import ConfigError
+from planner.trace import FINAL_STEPS, main, trace
+
+CKPT = Path(__file__).resolve().parents[2] / "planner" / "checkpoints" / "planner.pt"
+
+
+def test_a_traced_episode_accounts_for_every_step() -> None:
+    (t,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1)
+    assert sum(t.modes.values()) == 750  # 15 s at 50 Hz, one teacher mode per step
+    assert set(t.modes) <= {"walk", "reach", "close", "pull", "release"}
+    assert "walk" in t.modes  # every episode starts 1-3 m from the object
+    assert 0.0 < t.min_ee_to_handle_m <= t.final_ee_to_handle_m  # the last FINAL_STEPS are a subset
+    assert FINAL_STEPS < 750
+    for f in (t.closed_fraction, t.gripper_agreement, t.on_handle_fraction, t.open_fraction):
+        assert 0.0 <= f <= 1.0
+
+
+def test_unknown_objects_are_named_in_the_error() -> None:
+    with pytest.raises(ConfigError, match="train_99_nothing"):
+        trace(CKPT, ["train_13_drawer_handle", "train_99_nothing"], episodes=1)
+
+
+def test_cli_prints_one_json_line_per_episode(capsys: pytest.CaptureFixture[str]) -> None:
+    main([str(CKPT), "--objects", "train_13_drawer_handle", "--episodes", "1"])
+    lines = capsys.readouterr().out.strip().splitlines()
+    assert len(lines) == 1 and '"object": "train_13_drawer_handle"' in lines[0]
