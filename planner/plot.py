@@ -1,4 +1,9 @@
-"""Learning-curve figure from a run's ``metrics.csv`` (``python -m planner.plot RUN_DIR OUT.png``)."""
+"""Learning-curve figures.
+
+``python -m planner.plot RUN_DIR OUT.png``: a PPO run's ``metrics.csv``;
+``python -m planner.plot RUN_DIR/dagger.json OUT.png``: a DAgger run (:mod:`planner.imitation`),
+success of the episodes the student and the teacher drove, and the fitting loss, per round.
+"""
 
 from __future__ import annotations
 
@@ -57,5 +62,38 @@ def plot(run_dir: Path, out: Path, window: int = 25) -> None:
     fig.savefig(out, dpi=110)
 
 
+def plot_dagger(report: Path, out: Path) -> None:
+    """Per round of a DAgger run: student- and teacher-driven success, and the held-out fit loss.
+
+    Round k's student-driven success is that of the student fitted after round k - 1."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rounds = json.loads(report.read_text())["rounds"]
+    k = [r["round"] for r in rounds]
+    fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
+    for key, label in (("student_success", "student drives"), ("expert_success", "teacher drives")):
+        pts = [(r["round"], r[key]) for r in rounds if r.get(key) is not None]
+        if pts:
+            a.plot(*zip(*pts), marker="o", label=label)
+    a.set_title("success of the round's episodes")
+    a.set_xlabel("DAgger round (student: the previous round's fit)")
+    a.set_ylim(0.0, 1.0)
+    a.legend(fontsize=7)
+    a.grid(alpha=0.3)
+    b.plot(k, [r["loss_val"] for r in rounds], marker="o", label="held-out")
+    b.plot(k, [r["loss_train"] for r in rounds], marker=".", label="train")
+    b.set_title("fitting loss (MSE per action dimension)")
+    b.set_xlabel("DAgger round")
+    b.legend(fontsize=7)
+    b.grid(alpha=0.3)
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+
+
 if __name__ == "__main__":
-    plot(Path(sys.argv[1]), Path(sys.argv[2]))
+    src = Path(sys.argv[1])
+    (plot_dagger if src.suffix == ".json" else plot)(src, Path(sys.argv[2]))
