@@ -1,4 +1,4 @@
-"""Kickstart the actor by imitating the scripted planner (DAgger), on any low level.
+"""Fit the actor to a teacher on the states it visits itself (DAgger), on any low level.
 
 The scripted planner (:mod:`planner.scripted`) opens about half the test objects on the full
 stack from the same perception the learned planner gets; the PPO actor opens a fifth. This
@@ -14,22 +14,23 @@ step fits the actor to the scripted planner's commands on the states the actor i
 
 Only the actor changes; its input comes from the same :class:`planner.policy.LearnedPlanner`
 pipeline (SAFE, history, ArtIEst, base-velocity envelope) that deployment uses. The result is
-a start for PPO (``openheart train --init-from``), not a replacement for it: the scripted
-planner pulls straight back and does not follow a door's arc.
+a start for PPO (``openheart train --init-from``) or, with the feedback teacher, the last
+stage of the committed checkpoint.
 
-Measured so far (docs/planner.md, "Imitating the scripted planner"): the fitted actor does not
+With the scripted teacher (docs/planner.md, "Imitating the scripted planner") the fitted actor does not
 come near its teacher (0.00-0.06 success where the scripted planner gets 0.36 on the tracker),
 because the scripted command follows a phase clock the actor cannot observe, or, with
-``follow_sent``, is the previous command plus a step smaller than the fitting error. No
-checkpoint from it is committed.
+``follow_sent``, is the previous command plus a step smaller than the fitting error.
 
 With ``--teacher feedback`` (the default) the labels come from
 :class:`planner.teacher.FeedbackTeacher`, a state-feedback teacher with privileged simulator
 facts (0.82 on the tracker). With its 2 / 3 cm close region the students close on the handle
-and pull (docs/planner.md, "Stage 9").
+and pull (docs/planner.md, "Stage 9"). Ten rounds of two episodes per object from the stage-6
+checkpoint made the committed one (0.39 on the full-stack test objects against stage 6's 0.23;
+docs/planner.md, "Stage 10"); :mod:`planner.trace` shows where a student still fails.
 
-``python -m planner.imitation --init planner/checkpoints/planner.pt --out-dir runs/dagger
---rounds ideal:1.0:4 ideal:0.5:4 qp:0.5:1 --teacher feedback``
+``python -m planner.imitation --init planner/checkpoints/stage6/planner.pt --out-dir runs/dagger
+--rounds ideal:0.5:2 ideal:0.2:2 ideal:0.1:2 --teacher feedback --epochs 20 --batch 1024 --grasp-weight 5``
 """
 
 from __future__ import annotations
