@@ -11,6 +11,7 @@ import csv
 import json
 import sys
 from pathlib import Path
+from typing import Any
 
 
 def load_metrics(run_dir: Path) -> list[dict[str, float]]:
@@ -30,12 +31,31 @@ def smooth(values: list[float], window: int) -> list[float]:
     return out
 
 
-def plot(run_dir: Path, out: Path, window: int = 25) -> None:
+def _pyplot() -> Any:
+    """matplotlib's pyplot on the headless Agg backend."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    return plt
+
+
+def _label(ax: Any, title: str, xlabel: str) -> None:
+    ax.set_title(title)
+    ax.set_xlabel(xlabel)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+
+
+def _save(fig: Any, out: Path) -> None:
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+
+
+def plot(run_dir: Path, out: Path, window: int = 25) -> None:
+    plt = _pyplot()
     rows = load_metrics(run_dir)
     panels: list[tuple[str, tuple[str, ...]]] = [
         ("reward", ("reward/opening", "reward/ee_approach", "reward/ee_alignment", "reward/grasping")),
@@ -53,24 +73,15 @@ def plot(run_dir: Path, out: Path, window: int = 25) -> None:
             if pts:
                 xs, ys = zip(*pts)
                 ax.plot(xs, smooth(list(ys), window), label=k.split("/")[1])
-        ax.set_title(f"{title} ({window}-iteration mean)")
-        ax.set_xlabel("PPO iteration")
-        ax.legend(fontsize=7)
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
+        _label(ax, f"{title} ({window}-iteration mean)", "PPO iteration")
+    _save(fig, out)
 
 
 def plot_dagger(report: Path, out: Path) -> None:
     """Per round of a DAgger run: student- and teacher-driven success, and the held-out fit loss.
 
     Round k's student-driven success is that of the student fitted after round k - 1."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
+    plt = _pyplot()
     rounds = json.loads(report.read_text())["rounds"]
     k = [r["round"] for r in rounds]
     fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
@@ -78,20 +89,12 @@ def plot_dagger(report: Path, out: Path) -> None:
         pts = [(r["round"], r[key]) for r in rounds if r.get(key) is not None]
         if pts:
             a.plot(*zip(*pts), marker="o", label=label)
-    a.set_title("success of the round's episodes")
-    a.set_xlabel("DAgger round (student: the previous round's fit)")
     a.set_ylim(0.0, 1.0)
-    a.legend(fontsize=7)
-    a.grid(alpha=0.3)
+    _label(a, "success of the round's episodes", "DAgger round (student: the previous round's fit)")
     b.plot(k, [r["loss_val"] for r in rounds], marker="o", label="held-out")
     b.plot(k, [r["loss_train"] for r in rounds], marker=".", label="train")
-    b.set_title("fitting loss (MSE per action dimension)")
-    b.set_xlabel("DAgger round")
-    b.legend(fontsize=7)
-    b.grid(alpha=0.3)
-    fig.tight_layout()
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=110)
+    _label(b, "fitting loss (MSE per action dimension)", "DAgger round")
+    _save(fig, out)
 
 
 if __name__ == "__main__":

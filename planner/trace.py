@@ -25,6 +25,7 @@ import numpy as np
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
+from planner.imitation import DaggerPlanner
 from planner.policy import LearnedPlanner
 from planner.teacher import FeedbackTeacher, Privileged
 
@@ -48,36 +49,30 @@ class Trace:
     on_handle_fraction: float
 
 
-class TracingPlanner:
-    """A :class:`LearnedPlanner` that drives, with the feedback teacher shadowing it."""
-
-    control_dt_s = 0.02
+class TracingPlanner(DaggerPlanner):
+    """The DAgger wrapper with the student always driving (beta 0), recording per step the
+    teacher's mode, the EE-to-handle distance, both gripper commands and the finger contact."""
 
     def __init__(self, student: LearnedPlanner) -> None:
-        self.student, self.teacher = student, FeedbackTeacher()
+        super().__init__(student, beta=0.0, teacher="feedback")
         self.rows: list[tuple[str, float, bool, bool, bool]] = []
         self._priv: Privileged | None = None
 
-    @property
-    def last_alpha_mix(self) -> np.ndarray:
-        return self.student.last_alpha_mix
-
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
-        self.student.reset(state, perception, seed)
-        self.teacher.reset(state, perception, seed)
+        super().reset(state, perception, seed)
         self.rows, self._priv = [], None
 
     def see_privileged(self, priv: Privileged) -> None:
-        self.teacher.see_privileged(priv)
+        super().see_privileged(priv)
         self._priv = priv
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
-        prev_close = bool(self.student.features.prev_action[9] > 0)
-        expert = self.teacher.act(state, perception, prev_close=prev_close)
-        cmd = self.student.act(state, perception)
-        if self._priv is not None:
-            d = float(np.linalg.norm(self.teacher.ee_world(state) - self._priv.handle_centre))
-            self.rows.append((self.teacher.mode, d, cmd.gripper_close, expert.gripper_close, self._priv.on_handle))
+        cmd = super().act(state, perception)
+        teacher = self.expert
+        if self._priv is not None and isinstance(teacher, FeedbackTeacher):
+            d = float(np.linalg.norm(teacher.ee_world(state) - self._priv.handle_centre))
+            teacher_close = bool(self.labels[-1][9] > 0)
+            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle))
         return cmd
 
 
