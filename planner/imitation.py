@@ -133,14 +133,23 @@ class Round:
 
     @classmethod
     def parse(cls, text: str) -> Round:
+        return cls.parse_many(text)[0]
+
+    @classmethod
+    def parse_many(cls, text: str) -> list[Round]:
+        """``LOW_LEVEL:BETA:EPISODES``, or ``...xN`` for N such rounds in a row."""
+        body, _, repeat = text.partition("x")
         try:
-            low, beta, eps = text.split(":")
+            low, beta, eps = body.split(":")
             r = cls(low, float(beta), int(eps))
+            n = int(repeat) if repeat else 1
         except ValueError as e:
-            raise ConfigError(f"round {text!r}: expected LOW_LEVEL:BETA:EPISODES, e.g. ideal:0.5:4") from e
-        if r.low_level not in ("ideal", "qp") or not 0 <= r.beta <= 1 or r.episodes < 1:
-            raise ConfigError(f"round {text!r}: low level ideal|qp, beta in [0, 1], episodes >= 1")
-        return r
+            raise ConfigError(
+                f"round {text!r}: expected LOW_LEVEL:BETA:EPISODES[xN], e.g. ideal:0.5:4 or ideal:0.1:1x20"
+            ) from e
+        if r.low_level not in ("ideal", "qp") or not 0 <= r.beta <= 1 or r.episodes < 1 or n < 1:
+            raise ConfigError(f"round {text!r}: low level ideal|qp, beta in [0, 1], episodes >= 1, repeats >= 1")
+        return [r] * n
 
 
 @dataclass
@@ -230,9 +239,15 @@ def fit_actor(
     seed: int,
     batch: int = 2048,
     weights: torch.Tensor | None = None,
+    max_steps: int | None = None,
+    cosine: bool = False,
 ) -> dict[str, float]:
     """Fit ``actor`` (input -> action mean) to ``labels`` by MSE, each sample weighted by
-    ``weights`` (default 1); returns the train and held-out (unweighted) loss."""
+    ``weights`` (default 1); returns the train and held-out (unweighted) loss.
+
+    ``max_steps`` caps the gradient steps (the pool grows every round; the cap keeps a round's
+    fit at a fixed cost). ``cosine`` anneals the learning rate from ``lr`` to zero over the
+    fit, so the actor ends at a minimum rather than where a step of size ``lr`` left it."""
     g = torch.Generator().manual_seed(seed)
     n = len(inputs)
     w_all = torch.ones(n) if weights is None else weights.float()
@@ -240,11 +255,17 @@ def fit_actor(
     n_val = max(1, n // 20)
     val, tr = perm[:n_val], perm[n_val:]
     opt = torch.optim.Adam(actor.parameters(), lr=lr)
+    per_epoch = -(-len(tr) // batch)
+    total_steps = epochs * per_epoch if max_steps is None else min(epochs * per_epoch, max_steps)
+    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=total_steps) if cosine else None
     loss_tr = float("nan")
-    for _ in range(epochs):
+    step = 0
+    while step < total_steps:
         order = tr[torch.randperm(len(tr), generator=g)]
-        total = 0.0
+        total, seen = 0.0, 0
         for k in range(0, len(order), batch):
+            if step >= total_steps:
+                break
             idx = order[k : k + batch]
             w = w_all[idx]
             per_sample = ((actor(inputs[idx]) - labels[idx]) ** 2).mean(-1)
@@ -252,11 +273,15 @@ def fit_actor(
             opt.zero_grad()
             loss.backward()
             opt.step()
+            if sched is not None:
+                sched.step()
+            step += 1
             total += float(per_sample.detach().sum())
-        loss_tr = total / len(order)
+            seen += len(idx)
+        loss_tr = total / seen
     with torch.no_grad():
         loss_val = float(torch.nn.functional.mse_loss(actor(inputs[val]), labels[val]))
-    return {"loss_train": loss_tr, "loss_val": loss_val}
+    return {"loss_train": loss_tr, "loss_val": loss_val, "fit_steps": step, "lr_end": float(opt.param_groups[0]["lr"])}
 
 
 def _rate(ds: list[EpisodeData], key: str) -> float | None:
@@ -283,8 +308,14 @@ def run(
     teacher: str = "scripted",
     batch: int = 2048,
     grasp_weight: float = 1.0,
+    max_fit_steps: int | None = None,
+    cosine: bool = False,
+    max_wall_s: float | None = None,
 ) -> dict[str, Any]:
-    """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``."""
+    """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
+
+    With ``max_wall_s``, a round starts only if the run's wall-clock after it, at the length of
+    the round before, stays within ``max_wall_s``; the rounds not run are reported."""
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)
@@ -302,9 +333,18 @@ def run(
         "epochs": epochs,
         "batch": batch,
         "grasp_weight": grasp_weight,
+        "max_fit_steps": max_fit_steps,
+        "cosine": cosine,
+        "max_wall_s": max_wall_s,
         "rounds": [],
     }
+    last_round_s = 0.0
     for k, rnd in enumerate(rounds):
+        t_round = time.time()
+        if max_wall_s is not None and t_round - t0 + last_round_s > max_wall_s:
+            report["rounds_skipped"] = len(rounds) - k
+            print(f"stopping before round {k + 1}: the wall-clock budget of {max_wall_s:.0f} s would be exceeded")
+            break
         data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
@@ -312,7 +352,7 @@ def run(
         x = torch.from_numpy(np.concatenate(pool_x))
         y = torch.from_numpy(np.concatenate(pool_y))
         w = torch.from_numpy(np.concatenate(pool_w))
-        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch, w)
+        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch, w, max_fit_steps, cosine)
         if action_std is not None:
             with torch.no_grad():
                 model.log_std.fill_(float(np.log(action_std)))
@@ -339,6 +379,7 @@ def run(
             "checkpoint": str(ckpt),
         }
         report["rounds"].append(entry)
+        last_round_s = time.time() - t_round
         print(json.dumps(entry), flush=True)
         (out_dir / "dagger.json").write_text(json.dumps(report, indent=2))
     report["wall_s"] = time.time() - t0
@@ -350,7 +391,12 @@ def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--init", type=Path, default=Path("planner/checkpoints/planner.pt"))
     p.add_argument("--out-dir", type=Path, required=True)
-    p.add_argument("--rounds", nargs="+", default=["ideal:1.0:4", "ideal:0.5:4"], help="LOW_LEVEL:BETA:EPISODES")
+    p.add_argument(
+        "--rounds",
+        nargs="+",
+        default=["ideal:1.0:4", "ideal:0.5:4"],
+        help="LOW_LEVEL:BETA:EPISODES per training object, or LOW_LEVEL:BETA:EPISODESxN for N such rounds",
+    )
     p.add_argument("--split", default="train")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=2)
@@ -363,6 +409,14 @@ def main(argv: list[str] | None = None) -> None:
         default=1.0,
         help="fitting weight of the feedback teacher's reach and close labels (the steps that need precision)",
     )
+    p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
+    p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
+    p.add_argument(
+        "--max-wall-s",
+        type=float,
+        default=None,
+        help="start a round only if the run would still end within this many seconds (at the last round's length)",
+    )
     p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
     p.add_argument(
         "--teacher",
@@ -374,7 +428,7 @@ def main(argv: list[str] | None = None) -> None:
     run(
         a.init,
         a.out_dir,
-        [Round.parse(r) for r in a.rounds],
+        [r for text in a.rounds for r in Round.parse_many(text)],
         a.split,
         a.seed,
         a.workers,
@@ -384,6 +438,9 @@ def main(argv: list[str] | None = None) -> None:
         a.teacher,
         a.batch,
         a.grasp_weight,
+        a.max_fit_steps,
+        a.cosine,
+        a.max_wall_s,
     )
 
 

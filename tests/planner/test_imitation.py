@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -38,6 +40,31 @@ def test_round_parse():
     for bad in ("qp:0.5", "sim:0.5:2", "ideal:1.5:2", "ideal:0.5:0", "ideal:x:2"):
         with pytest.raises(ConfigError):
             Round.parse(bad)
+    assert Round.parse_many("ideal:0.1:1x3") == [Round("ideal", 0.1, 1)] * 3
+    assert Round.parse_many("qp:1:2") == [Round("qp", 1.0, 2)]
+    for bad in ("ideal:0.1:1x0", "ideal:0.1:1xz", "ideal:0.1x2"):
+        with pytest.raises(ConfigError):
+            Round.parse_many(bad)
+
+
+def test_fit_actor_caps_steps_and_anneals_to_zero():
+    torch.manual_seed(0)
+    x, y = torch.randn(1000, 4), torch.randn(1000, 2)
+    actor = torch.nn.Linear(4, 2)
+    # 950 training samples in batches of 100: 10 steps an epoch, 50 over 5 epochs, capped at 23.
+    out = fit_actor(actor, x, y, epochs=5, lr=1e-3, seed=0, batch=100)
+    assert out["fit_steps"] == 50 and out["lr_end"] == 1e-3
+    out = fit_actor(actor, x, y, epochs=5, lr=1e-3, seed=0, batch=100, max_steps=23, cosine=True)
+    assert out["fit_steps"] == 23 and out["lr_end"] == pytest.approx(0.0, abs=1e-12)
+
+
+def test_run_stops_at_the_wall_clock_budget(tmp_path):
+    from planner.imitation import run
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    rep = run(Path(DEFAULT_CHECKPOINT), tmp_path / "dagger", [Round("ideal", 0.1, 1)] * 3, max_wall_s=0.0)
+    assert rep["rounds"] == [] and rep["rounds_skipped"] == 3
+    assert (tmp_path / "dagger" / "round_0" / "student.pt").is_file()
 
 
 def test_fit_actor_learns_a_linear_map():
