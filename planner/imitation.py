@@ -311,11 +311,14 @@ def run(
     max_fit_steps: int | None = None,
     cosine: bool = False,
     max_wall_s: float | None = None,
+    save_data: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
     With ``max_wall_s``, a round starts only if the run's wall-clock after it, at the length of
-    the round before, stays within ``max_wall_s``; the rounds not run are reported."""
+    the round before, stays within ``max_wall_s``; the rounds not run are reported. With
+    ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
+    weights), so fits can be studied without collecting again."""
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)
@@ -358,6 +361,13 @@ def run(
                 model.log_std.fill_(float(np.log(action_std)))
         ckpt = out_dir / f"round_{k + 1}" / "student.pt"
         save_student(model, config_json, ckpt)
+        if save_data:
+            np.savez(
+                ckpt.parent / "data.npz",
+                inputs=np.concatenate([d.inputs for d in data]),
+                labels=np.concatenate([d.labels for d in data]),
+                weights=np.concatenate([d.weights for d in data]),
+            )
 
         by_expert = [d for d in data if d.expert_drives]
         by_student = [d for d in data if not d.expert_drives]
@@ -417,6 +427,7 @@ def main(argv: list[str] | None = None) -> None:
         default=None,
         help="start a round only if the run would still end within this many seconds (at the last round's length)",
     )
+    p.add_argument("--save-data", action="store_true", help="write each round's samples to round_K/data.npz")
     p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
     p.add_argument(
         "--teacher",
@@ -441,6 +452,7 @@ def main(argv: list[str] | None = None) -> None:
         a.max_fit_steps,
         a.cosine,
         a.max_wall_s,
+        a.save_data,
     )
 
 
