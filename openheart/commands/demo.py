@@ -22,8 +22,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--planner",
         choices=("scripted", "learned"),
-        default="scripted",
-        help="high level: the scripted handle planner (default) or the PPO checkpoint",
+        default="learned",
+        help="high level: the committed PPO checkpoint (default) or the scripted handle planner",
     )
     p.add_argument("--low-level", default="qp", help="qp (default) or learned")
     p.set_defaults(handler=_demo)

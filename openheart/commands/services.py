@@ -88,7 +88,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     r.add_argument("--start", choices=("near", "paper"), default="near")
     r.add_argument("--low-level", default="qp", help="qp (default), learned, or pd")
     r.add_argument("--low-level-checkpoint", type=Path, default=None)
-    r.add_argument("--planner", choices=PLANNERS, default="scripted")
+    r.add_argument(
+        "--planner",
+        choices=PLANNERS,
+        default=None,
+        help="high level (default: the learned checkpoint with --object, the scripted planner without)",
+    )
     r.add_argument("--mode", choices=("stand", "reach", "handle"), default="handle", help="scripted planner's mode")
     r.add_argument("--checkpoint", type=Path, default=None, help="learned planner's checkpoint")
     r.add_argument("--out", type=Path, default=None, help="write summary.json (and logs/, video.mp4) here")
@@ -166,6 +171,10 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.video and args.out is None:
         raise ConfigError("--video needs --out DIR")
+    if args.planner is None:
+        # An object to open goes to the committed checkpoint; a robot-only run has no handle
+        # for it to see, so the scripted planner stands or reaches.
+        args.planner = "learned" if args.object is not None else "scripted"
     if args.video and (args.inprocess or args.attach):
         raise ConfigError("--video is recorded by the simulator that `openheart run` starts; drop --inprocess/--attach")
     if args.inprocess:

@@ -43,3 +43,15 @@ def test_eval_names_checkpoints_relative_to_the_working_directory(tmp_path, monk
     assert _shown(Path("runs/model.pt")) == "runs/model.pt"
     outside = Path("/nonexistent-root/model.pt")
     assert _shown(outside) == str(outside)
+
+
+def test_run_with_an_object_defaults_to_the_learned_planner(tmp_path) -> None:
+    # The committed checkpoint drives an object episode unless --planner says otherwise;
+    # a robot-only run (nothing to open) keeps the scripted planner.
+    r = _run("run", "--inprocess", "--low-level", "pd", "--object", "train_12_drawer_bar", "--seconds", "0.2",
+             "--json")  # fmt: skip
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout.strip().splitlines()[-1])["command"]["planner"] == "learned"
+    r = _run("run", "--inprocess", "--low-level", "pd", "--seconds", "0.2", "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout.strip().splitlines()[-1])["command"]["planner"] == "scripted"
