@@ -26,11 +26,14 @@ With ``--teacher feedback`` (the default) the labels come from
 :class:`planner.teacher.FeedbackTeacher`, a state-feedback teacher with privileged simulator
 facts (0.82 on the tracker). With its 2 / 3 cm close region the students close on the handle
 and pull (docs/planner.md, "Stage 9"). Ten rounds of two episodes per object from the stage-6
-checkpoint made the committed one (0.39 on the full-stack test objects against stage 6's 0.23;
-docs/planner.md, "Stage 10"); :mod:`planner.trace` shows where a student still fails.
+checkpoint, each fitted at rate 1e-2 with cosine annealing, made the committed one (0.41 on the
+full-stack test objects against stage 6's 0.23; docs/planner.md, "Stage 11"); at rate 1e-3 the
+actor underfits ("Stage 10"). :mod:`planner.trace` shows where a student still fails, and
+:mod:`planner.fit_study` compares fitting settings on the samples ``--save-data`` keeps.
 
-``python -m planner.imitation --init planner/checkpoints/stage6/planner.pt --out-dir runs/dagger
---rounds ideal:0.5:2 ideal:0.2:2 ideal:0.1:2 --teacher feedback --epochs 20 --batch 1024 --grasp-weight 5``
+``python -m planner.imitation --init planner/checkpoints/stage6/planner.pt --out-dir runs/dagger_lr
+--rounds ideal:0.5:2 ideal:0.2:2 ideal:0.1:2x12 --teacher feedback --epochs 20 --batch 1024 --grasp-weight 5
+--lr 1e-2 --cosine --max-wall-s 2360``
 """
 
 from __future__ import annotations
