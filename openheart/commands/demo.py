@@ -11,7 +11,7 @@ import argparse
 import json
 from pathlib import Path
 
-DEFAULT_OBJECT = "train_12_drawer_bar"
+DEFAULT_OBJECT = "train_28_drawer_handle"
 
 
 def register(sub: argparse._SubParsersAction) -> None:
