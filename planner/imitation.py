@@ -337,6 +337,7 @@ def run(
         "seed": seed,
         "teacher": teacher,
         "epochs": epochs,
+        "lr": lr,
         "batch": batch,
         "grasp_weight": grasp_weight,
         "max_fit_steps": max_fit_steps,
