@@ -136,7 +136,11 @@ class Round:
 
     @classmethod
     def parse(cls, text: str) -> Round:
-        return cls.parse_many(text)[0]
+        """One round, ``LOW_LEVEL:BETA:EPISODES``; a repeat belongs to :meth:`parse_many`."""
+        rounds = cls.parse_many(text)
+        if len(rounds) != 1:
+            raise ConfigError(f"round {text!r} names {len(rounds)} rounds; parse it with parse_many")
+        return rounds[0]
 
     @classmethod
     def parse_many(cls, text: str) -> list[Round]:

@@ -171,9 +171,10 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.video and args.out is None:
         raise ConfigError("--video needs --out DIR")
-    if args.planner is None:
+    if args.planner is None and not args.attach:
         # An object to open goes to the committed checkpoint; a robot-only run has no handle
-        # for it to see, so the scripted planner stands or reaches.
+        # for it to see, so the scripted planner stands or reaches. (With --attach the running
+        # planner service is whatever it was started as.)
         args.planner = "learned" if args.object is not None else "scripted"
     if args.video and (args.inprocess or args.attach):
         raise ConfigError("--video is recorded by the simulator that `openheart run` starts; drop --inprocess/--attach")

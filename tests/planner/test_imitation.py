@@ -42,6 +42,8 @@ def test_round_parse():
             Round.parse(bad)
     assert Round.parse_many("ideal:0.1:1x3") == [Round("ideal", 0.1, 1)] * 3
     assert Round.parse_many("qp:1:2") == [Round("qp", 1.0, 2)]
+    with pytest.raises(ConfigError, match="3 rounds"):
+        Round.parse("ideal:0.1:1x3")
     for bad in ("ideal:0.1:1x0", "ideal:0.1:1xz", "ideal:0.1x2"):
         with pytest.raises(ConfigError):
             Round.parse_many(bad)
