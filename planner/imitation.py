@@ -40,6 +40,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import multiprocessing as mp
 import shutil
 import time
@@ -248,13 +249,17 @@ def fit_actor(
     weights: torch.Tensor | None = None,
     max_steps: int | None = None,
     cosine: bool = False,
+    warmup: float = 0.0,
 ) -> dict[str, float]:
     """Fit ``actor`` (input -> action mean) to ``labels`` by MSE, each sample weighted by
     ``weights`` (default 1); returns the train and held-out (unweighted) loss.
 
     ``max_steps`` caps the gradient steps (the pool grows every round; the cap keeps a round's
     fit at a fixed cost). ``cosine`` anneals the learning rate from ``lr`` to zero over the
-    fit, so the actor ends at a minimum rather than where a step of size ``lr`` left it."""
+    fit, so the actor ends at a minimum rather than where a step of size ``lr`` left it.
+    ``warmup`` (a fraction of the steps) ramps the rate linearly from zero first: each round's
+    fit starts a fresh Adam on an already fitted actor, and a full-rate first step from empty
+    moment estimates can throw it off its minimum."""
     g = torch.Generator().manual_seed(seed)
     n = len(inputs)
     w_all = torch.ones(n) if weights is None else weights.float()
@@ -264,7 +269,22 @@ def fit_actor(
     opt = torch.optim.Adam(actor.parameters(), lr=lr)
     per_epoch = -(-len(tr) // batch)
     total_steps = epochs * per_epoch if max_steps is None else min(epochs * per_epoch, max_steps)
-    sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=total_steps) if cosine else None
+    if not 0.0 <= warmup < 1.0:
+        raise ConfigError(f"warmup is a fraction of the fit's steps in [0, 1), got {warmup}")
+    n_warm = int(warmup * total_steps)
+
+    def rate(step: int) -> float:
+        if step < n_warm:
+            return (step + 1) / n_warm
+        if not cosine:
+            return 1.0
+        return 0.5 * (1.0 + math.cos(math.pi * (step - n_warm) / max(1, total_steps - n_warm)))
+
+    sched: torch.optim.lr_scheduler.LRScheduler | None = None
+    if n_warm:
+        sched = torch.optim.lr_scheduler.LambdaLR(opt, rate)
+    elif cosine:  # the same schedule; kept so that runs made before warmup existed reproduce
+        sched = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=total_steps)
     loss_tr = float("nan")
     step = 0
     while step < total_steps:

@@ -60,6 +60,33 @@ def test_fit_actor_caps_steps_and_anneals_to_zero():
     assert out["fit_steps"] == 23 and out["lr_end"] == pytest.approx(0.0, abs=1e-12)
 
 
+def test_fit_actor_warms_up_linearly_then_anneals():
+    torch.manual_seed(0)
+    x, y = torch.randn(1000, 4), torch.randn(1000, 2)
+    actor = torch.nn.Linear(4, 2)
+    rates: list[float] = []
+    step = torch.optim.Adam.step
+
+    def spy(self, *args, **kwargs):  # records the rate each gradient step is taken at
+        rates.append(self.param_groups[0]["lr"])
+        return step(self, *args, **kwargs)
+
+    torch.optim.Adam.step = spy
+    try:
+        # 50 steps, the first 10 (20 %) ramping up: 1/10, 2/10, ... of the rate, then the cosine.
+        out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, cosine=True, warmup=0.2)
+    finally:
+        torch.optim.Adam.step = step
+    assert out["fit_steps"] == 50 and len(rates) == 50
+    assert rates[:3] == pytest.approx([1e-3, 2e-3, 3e-3]) and rates[9] == pytest.approx(1e-2)
+    assert rates[10] == pytest.approx(1e-2) and rates[30] == pytest.approx(0.5e-2)  # half-way down the cosine
+    assert out["lr_end"] == pytest.approx(0.0, abs=1e-12)
+    out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, warmup=0.2)  # no cosine: holds the rate
+    assert out["lr_end"] == pytest.approx(1e-2)
+    with pytest.raises(ConfigError, match="warmup"):
+        fit_actor(actor, x, y, epochs=1, lr=1e-2, seed=0, batch=100, warmup=1.0)
+
+
 def test_run_stops_at_the_wall_clock_budget(tmp_path):
     from planner.imitation import run
     from planner.policy import DEFAULT_CHECKPOINT
