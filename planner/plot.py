@@ -1,15 +1,16 @@
 """Learning-curve figures.
 
 ``python -m planner.plot RUN_DIR OUT.png``: a PPO run's ``metrics.csv``;
-``python -m planner.plot RUN_DIR/dagger.json OUT.png``: a DAgger run (:mod:`planner.imitation`),
-success of the episodes the student and the teacher drove, and the fitting loss, per round.
+``python -m planner.plot RUN_DIR/dagger.json OUT.png [--baseline OTHER.json]``: a DAgger run
+(:mod:`planner.imitation`), success of the episodes the student and the teacher drove, and the
+fitting loss, per round; ``--baseline`` overlays another run's student success and loss, dashed.
 """
 
 from __future__ import annotations
 
+import argparse
 import csv
 import json
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -77,26 +78,51 @@ def plot(run_dir: Path, out: Path, window: int = 25) -> None:
     _save(fig, out)
 
 
-def plot_dagger(report: Path, out: Path) -> None:
+def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
     """Per round of a DAgger run: student- and teacher-driven success, and the held-out fit loss.
 
     Round k's student-driven success is that of the student fitted after round k - 1."""
     plt = _pyplot()
     rounds = json.loads(report.read_text())["rounds"]
+    base = json.loads(baseline.read_text())["rounds"] if baseline is not None else []
     k = [r["round"] for r in rounds]
     fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
     for key, label in (("student_success", "student drives"), ("expert_success", "teacher drives")):
         pts = [(r["round"], r[key]) for r in rounds if r.get(key) is not None]
         if pts:
             a.plot(*zip(*pts), marker="o", label=label)
+    base_pts = [(r["round"], r["student_success"]) for r in base if r.get("student_success") is not None]
+    if base_pts:
+        a.plot(*zip(*base_pts), "k--", marker=".", label=f"student drives, {baseline.stem}")
     a.set_ylim(0.0, 1.0)
     _label(a, "success of the round's episodes", "DAgger round (student: the previous round's fit)")
     b.plot(k, [r["loss_val"] for r in rounds], marker="o", label="held-out")
     b.plot(k, [r["loss_train"] for r in rounds], marker=".", label="train")
+    if base:
+        b.plot(
+            [r["round"] for r in base],
+            [r["loss_val"] for r in base],
+            "k--",
+            marker=".",
+            label=f"held-out, {baseline.stem}",
+        )
     _label(b, "fitting loss (MSE per action dimension)", "DAgger round")
     _save(fig, out)
 
 
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("src", type=Path, help="a PPO run directory (metrics.csv) or a DAgger report (.json)")
+    p.add_argument("out", type=Path, help="the PNG to write")
+    p.add_argument("--baseline", type=Path, default=None, help="DAgger only: another report to overlay, dashed")
+    a = p.parse_args(argv)
+    if a.src.suffix == ".json":
+        plot_dagger(a.src, a.out, a.baseline)
+    elif a.baseline is not None:
+        p.error("--baseline overlays DAgger reports; SRC is a PPO run directory")
+    else:
+        plot(a.src, a.out)
+
+
 if __name__ == "__main__":
-    src = Path(sys.argv[1])
-    (plot_dagger if src.suffix == ".json" else plot)(src, Path(sys.argv[2]))
+    main()
