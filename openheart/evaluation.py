@@ -347,6 +347,50 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, flo
     return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
+def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
+    """Episode-by-episode comparison of two ``openheart eval`` reports (A, then B) on the same
+    episodes: pairs are matched on (object, episode, seed), so two checkpoints evaluated with the
+    same ``--seed`` compare on identical starts. Returns both success rates on the pairs, the
+    episodes B gained and lost, and McNemar's exact two-sided p-value on those discordant pairs
+    (the chance of a split at least this uneven if A and B were equally good), overall and per
+    opening direction."""
+    from scipy.stats import binomtest
+
+    def episodes(report: dict[str, Any], name: str) -> dict[tuple[str, int, int], dict[str, Any]]:
+        rows = report.get("per_episode")
+        if not rows:
+            raise ConfigError(f"report {name} has no per_episode records (written by an older openheart eval)")
+        return {(r["object"], int(r["episode"]), int(r["seed"])): r for r in rows}
+
+    ea, eb = episodes(a, "A"), episodes(b, "B")
+    keys = sorted(ea.keys() & eb.keys())
+    if not keys:
+        raise ConfigError("the two reports share no episode (object, episode, seed): evaluate both with the same --seed")
+
+    def stats(ks: list[tuple[str, int, int]]) -> dict[str, Any]:
+        sa = [bool(ea[k]["success"]) for k in ks]
+        sb = [bool(eb[k]["success"]) for k in ks]
+        gained = sum(y and not x for x, y in zip(sa, sb))
+        lost = sum(x and not y for x, y in zip(sa, sb))
+        p = binomtest(gained, gained + lost, 0.5).pvalue if gained + lost else 1.0
+        return {
+            "pairs": len(ks),
+            "success_a": float(np.mean(sa)),
+            "success_b": float(np.mean(sb)),
+            "gained": int(gained),
+            "lost": int(lost),
+            "mcnemar_p": float(p),
+        }
+
+    directions = sorted({ea[k].get("direction", "?") for k in keys})
+    return {
+        **stats(keys),
+        "only_in_a": len(ea) - len(keys),
+        "only_in_b": len(eb) - len(keys),
+        "by_direction": {d: stats([k for k in keys if ea[k].get("direction", "?") == d]) for d in directions},
+    }
+
+
 def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
     before = [e for r in results for e in r.err_before]
     during = [e for r in results for e in r.err_during]

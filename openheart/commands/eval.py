@@ -43,6 +43,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--out", type=Path, default=None, help="also write the JSON here")
     p.set_defaults(handler=_eval)
 
+    c = sub.add_parser(
+        "eval-compare",
+        help="compare two eval reports episode by episode: episodes gained and lost, McNemar's exact p",
+    )
+    c.add_argument("a", type=Path, help="the first report (openheart eval --out, or its --json output)")
+    c.add_argument("b", type=Path, help="the second report, evaluated with the same --seed")
+    c.add_argument("--json", action="store_true", help="print one JSON object only")
+    c.set_defaults(handler=_compare)
+
 
 def _eval(args: argparse.Namespace) -> int:
     from functools import partial
@@ -106,3 +115,28 @@ def _shown(path: Path) -> str:
         return str(path.resolve().relative_to(Path.cwd().resolve()))
     except ValueError:
         return str(path)
+
+
+def _compare(args: argparse.Namespace) -> int:
+    from openheart.errors import ConfigError
+    from openheart.evaluation import paired_comparison
+
+    reports = []
+    for name, path in (("A", args.a), ("B", args.b)):
+        try:
+            reports.append(json.loads(path.read_text()))
+        except (OSError, json.JSONDecodeError) as e:
+            raise ConfigError(f"report {name} ({path}): not a readable eval JSON: {e}") from e
+    out = paired_comparison(*reports)
+    if args.json:
+        print(json.dumps(out))
+        return 0
+    print(f"{out['pairs']} paired episodes (only in A: {out['only_in_a']}, only in B: {out['only_in_b']})")
+    rows = [("all", out), *out["by_direction"].items()]
+    print(f"{'':8} {'pairs':>5} {'A':>6} {'B':>6} {'gained':>6} {'lost':>5} {'McNemar p':>9}")
+    for name, r in rows:
+        print(
+            f"{name:8} {r['pairs']:5d} {r['success_a']:6.3f} {r['success_b']:6.3f} "
+            f"{r['gained']:6d} {r['lost']:5d} {r['mcnemar_p']:9.3f}"
+        )
+    return 0

@@ -33,6 +33,18 @@ def test_eval_rejects_stochastic_for_the_scripted_planner() -> None:
     assert "--stochastic" in r.stderr
 
 
+def test_eval_compare_reads_two_reports_and_refuses_a_broken_one(tmp_path) -> None:
+    row = {"object": "test_00_left_bar", "direction": "left", "episode": 0, "seed": 0}
+    (tmp_path / "a.json").write_text(json.dumps({"per_episode": [{**row, "success": False}]}))
+    (tmp_path / "b.json").write_text(json.dumps({"per_episode": [{**row, "success": True}]}))
+    (tmp_path / "bad.json").write_text('{"per_episode": [')
+    r = _run("eval-compare", str(tmp_path / "a.json"), str(tmp_path / "b.json"), "--json")
+    assert r.returncode == 0, r.stderr
+    assert json.loads(r.stdout)["gained"] == 1
+    r = _run("eval-compare", str(tmp_path / "a.json"), str(tmp_path / "bad.json"))
+    assert r.returncode == 2 and "report B" in r.stderr and "not a readable eval JSON" in r.stderr
+
+
 def test_eval_names_checkpoints_relative_to_the_working_directory(tmp_path, monkeypatch) -> None:
     from pathlib import Path
 

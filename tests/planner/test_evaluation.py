@@ -4,12 +4,16 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
+from openheart.errors import ConfigError
 from openheart.evaluation import (
     EpisodeResult,
     EvalConfig,
     RegraspCounter,
     evaluate,
     fall_causes,
+    paired_comparison,
     run_episode,
     summarize,
     wilson_interval,
@@ -222,3 +226,34 @@ def test_results_record_versions_and_machine() -> None:
 
     assert out["versions"]["mujoco"] == mujoco.__version__
     assert out["machine"]["cpus"] >= 1 and out["machine"]["cpu"]
+
+
+def _report(successes: dict[tuple[str, int], bool], seed: int = 0) -> dict:
+    rows = [
+        {"object": o, "direction": o.split("_")[0], "episode": e, "seed": seed + e, "success": ok}
+        for (o, e), ok in successes.items()
+    ]
+    return {"per_episode": rows}
+
+
+def test_paired_comparison_counts_gains_losses_and_mcnemar_by_hand() -> None:
+    a = _report({("left_a", 0): False, ("left_a", 1): False, ("left_a", 2): True, ("up_b", 0): True, ("up_b", 1): True})
+    b = _report({("left_a", 0): True, ("left_a", 1): True, ("left_a", 2): True, ("up_b", 0): False, ("up_b", 9): True})
+    out = paired_comparison(a, b)
+    # Four shared episodes; B gains two on left_a and loses one on up_b.
+    assert out["pairs"] == 4 and out["only_in_a"] == 1 and out["only_in_b"] == 1
+    assert (out["gained"], out["lost"]) == (2, 1)
+    assert out["success_a"] == pytest.approx(2 / 4) and out["success_b"] == pytest.approx(3 / 4)
+    # McNemar exact: 3 discordant pairs split 2:1 -> P(X <= 1 or X >= 2 | n=3, p=1/2) = 1.
+    assert out["mcnemar_p"] == pytest.approx(1.0)
+    left = out["by_direction"]["left"]
+    assert (left["pairs"], left["gained"], left["lost"]) == (3, 2, 0)
+    assert left["mcnemar_p"] == pytest.approx(0.5)  # 2:0 -> 2 * (1/2)^2
+
+
+def test_paired_comparison_refuses_reports_it_cannot_pair() -> None:
+    a = _report({("left_a", 0): True})
+    with pytest.raises(ConfigError, match="per_episode"):
+        paired_comparison(a, {"success_rate": 0.5})
+    with pytest.raises(ConfigError, match="same --seed"):
+        paired_comparison(a, _report({("left_a", 0): True}, seed=7))
