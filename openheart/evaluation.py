@@ -365,7 +365,9 @@ def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
     ea, eb = episodes(a, "A"), episodes(b, "B")
     keys = sorted(ea.keys() & eb.keys())
     if not keys:
-        raise ConfigError("the two reports share no episode (object, episode, seed): evaluate both with the same --seed")
+        raise ConfigError(
+            "the two reports share no episode (object, episode, seed): evaluate both with the same --seed"
+        )
 
     def stats(ks: list[tuple[str, int, int]]) -> dict[str, Any]:
         sa = [bool(ea[k]["success"]) for k in ks]
