@@ -257,9 +257,10 @@ def fit_actor(
     ``max_steps`` caps the gradient steps (the pool grows every round; the cap keeps a round's
     fit at a fixed cost). ``cosine`` anneals the learning rate from ``lr`` to zero over the
     fit, so the actor ends at a minimum rather than where a step of size ``lr`` left it.
-    ``warmup`` (a fraction of the steps) ramps the rate linearly from zero first: each round's
-    fit starts a fresh Adam on an already fitted actor, and a full-rate first step from empty
-    moment estimates can throw it off its minimum."""
+    ``warmup`` (a fraction of the steps) ramps the rate linearly from zero first, the usual guard
+    for a fresh Adam started at full rate on an already fitted actor. Off by default: against
+    the divergence of a batch-256 fit at rate 1e-2 it made the loss worse, not better
+    (docs/planner.md, "Stage 12"); a lower rate was the fix."""
     g = torch.Generator().manual_seed(seed)
     n = len(inputs)
     w_all = torch.ones(n) if weights is None else weights.float()
