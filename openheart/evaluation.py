@@ -360,7 +360,14 @@ def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
         rows = report.get("per_episode")
         if not rows:
             raise ConfigError(f"report {name} has no per_episode records (written by an older openheart eval)")
-        return {(r["object"], int(r["episode"]), int(r["seed"])): r for r in rows}
+        try:
+            return {
+                (str(r["object"]), int(r["episode"]), int(r["seed"])): r | {"success": bool(r["success"])} for r in rows
+            }
+        except (KeyError, TypeError, ValueError) as e:
+            raise ConfigError(
+                f"report {name}: a per_episode record lacks object, episode, seed or success ({e!r})"
+            ) from e
 
     ea, eb = episodes(a, "A"), episodes(b, "B")
     keys = sorted(ea.keys() & eb.keys())
@@ -370,8 +377,8 @@ def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
         )
 
     def stats(ks: list[tuple[str, int, int]]) -> dict[str, Any]:
-        sa = [bool(ea[k]["success"]) for k in ks]
-        sb = [bool(eb[k]["success"]) for k in ks]
+        sa = [ea[k]["success"] for k in ks]
+        sb = [eb[k]["success"] for k in ks]
         gained = sum(y and not x for x, y in zip(sa, sb))
         lost = sum(x and not y for x, y in zip(sa, sb))
         p = binomtest(gained, gained + lost, 0.5).pvalue if gained + lost else 1.0

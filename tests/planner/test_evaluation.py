@@ -255,5 +255,9 @@ def test_paired_comparison_refuses_reports_it_cannot_pair() -> None:
     a = _report({("left_a", 0): True})
     with pytest.raises(ConfigError, match="per_episode"):
         paired_comparison(a, {"success_rate": 0.5})
+    with pytest.raises(ConfigError, match="lacks"):
+        paired_comparison(a, {"per_episode": [{"object": "left_a", "episode": 0}]})
+    with pytest.raises(ConfigError, match="lacks"):
+        paired_comparison({"per_episode": ["not a record"]}, a)
     with pytest.raises(ConfigError, match="same --seed"):
         paired_comparison(a, _report({("left_a", 0): True}, seed=7))
