@@ -60,7 +60,7 @@ def test_fit_actor_caps_steps_and_anneals_to_zero():
     assert out["fit_steps"] == 23 and out["lr_end"] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_fit_actor_warms_up_linearly_then_anneals():
+def test_fit_actor_warms_up_linearly_then_anneals(monkeypatch):
     torch.manual_seed(0)
     x, y = torch.randn(1000, 4), torch.randn(1000, 2)
     actor = torch.nn.Linear(4, 2)
@@ -71,12 +71,9 @@ def test_fit_actor_warms_up_linearly_then_anneals():
         rates.append(self.param_groups[0]["lr"])
         return step(self, *args, **kwargs)
 
-    torch.optim.Adam.step = spy
-    try:
-        # 50 steps, the first 10 (20 %) ramping up: 1/10, 2/10, ... of the rate, then the cosine.
-        out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, cosine=True, warmup=0.2)
-    finally:
-        torch.optim.Adam.step = step
+    monkeypatch.setattr(torch.optim.Adam, "step", spy)
+    # 50 steps, the first 10 (20 %) ramping up: 1/10, 2/10, ... of the rate, then the cosine.
+    out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, cosine=True, warmup=0.2)
     assert out["fit_steps"] == 50 and len(rates) == 50
     assert rates[:3] == pytest.approx([1e-3, 2e-3, 3e-3]) and rates[9] == pytest.approx(1e-2)
     assert rates[10] == pytest.approx(1e-2) and rates[30] == pytest.approx(0.5e-2)  # half-way down the cosine
