@@ -29,7 +29,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import ObjectPerception, Planner, RobotState
-from openheart.errors import ConfigError
+from openheart.errors import ConfigError, ObjectFileError
 from openheart.provenance import machine, versions
 from openheart.world import FloorWrench
 from robots import spec
@@ -347,13 +347,63 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple[float, flo
     return float(max(0.0, centre - half)), float(min(1.0, centre + half))
 
 
-def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
+def extrapolation_groups() -> dict[str, tuple[str, ...]]:
+    """Stored object name -> the parameter groups it draws beyond the training ranges (empty
+    for the training objects and for the test objects drawn inside them; ``assets.sampling``).
+    Empty when no stored catalogue can be read (the procedural fallback set)."""
+    try:
+        from openheart.objects import list_objects
+
+        return {o.name: tuple(o.ood) for o in list_objects()}
+    except ObjectFileError:
+        return {}
+
+
+_EXTRAPOLATION_ORDER = ("in_range", "extrapolating", "size", "handle", "placement")
+
+
+def _extrapolation_keys(groups: tuple[str, ...]) -> list[str]:
+    return ["in_range"] if not groups else ["extrapolating", *groups]
+
+
+def _ordered(d: dict[str, Any]) -> dict[str, Any]:
+    rank = {k: i for i, k in enumerate(_EXTRAPOLATION_ORDER)}
+    return dict(sorted(d.items(), key=lambda kv: (rank.get(kv[0], len(rank)), kv[0])))
+
+
+def by_extrapolation(results: list[EpisodeResult], ood: dict[str, tuple[str, ...]]) -> dict[str, dict[str, Any]]:
+    """As :func:`by_direction`, for the objects drawn inside the training ranges (``in_range``)
+    against those extrapolating some group (``extrapolating``) and each group (``size``,
+    ``handle``, ``placement``; an object can count under several). A test split's gap to the
+    training split splits into these: in-range geometry the policy has not met, and
+    extrapolation."""
+    keyed: dict[str, list[EpisodeResult]] = {}
+    for r in results:
+        for k in _extrapolation_keys(ood.get(r.object, ())):
+            keyed.setdefault(k, []).append(r)
+    return _ordered(
+        {
+            k: {
+                "episodes": len(rs),
+                "success_rate": float(np.mean([r.success for r in rs])),
+                "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
+                "falls": int(sum(r.fell for r in rs)),
+            }
+            for k, rs in keyed.items()
+        }
+    )
+
+
+def paired_comparison(
+    a: dict[str, Any], b: dict[str, Any], ood: dict[str, tuple[str, ...]] | None = None
+) -> dict[str, Any]:
     """Episode-by-episode comparison of two ``openheart eval`` reports (A, then B) on the same
     episodes: pairs are matched on (object, episode, seed), so two checkpoints evaluated with the
     same ``--seed`` compare on identical starts. Returns both success rates on the pairs, the
     episodes B gained and lost, and McNemar's exact two-sided p-value on those discordant pairs
-    (the chance of a split at least this uneven if A and B were equally good), overall and per
-    opening direction."""
+    (the chance of a split at least this uneven if A and B were equally good), overall, per
+    opening direction and, where ``ood`` (object -> extrapolated groups, as
+    :func:`extrapolation_groups`) or the records say, for in-range against extrapolating objects."""
     from scipy.stats import binomtest
 
     def episodes(report: dict[str, Any], name: str) -> dict[tuple[str, int, int], dict[str, Any]]:
@@ -392,12 +442,21 @@ def paired_comparison(a: dict[str, Any], b: dict[str, Any]) -> dict[str, Any]:
         }
 
     directions = sorted({ea[k].get("direction", "?") for k in keys})
-    return {
+    out = {
         **stats(keys),
         "only_in_a": len(ea) - len(keys),
         "only_in_b": len(eb) - len(keys),
         "by_direction": {d: stats([k for k in keys if ea[k].get("direction", "?") == d]) for d in directions},
     }
+    ood = ood or {}
+    known = [k for k in keys if "extrapolates" in ea[k] or k[0] in ood]
+    if known:
+        groups: dict[str, list[tuple[str, int, int]]] = {}
+        for k in known:
+            for g in _extrapolation_keys(tuple(ea[k].get("extrapolates", ood.get(k[0], ())))):
+                groups.setdefault(g, []).append(k)
+        out["by_extrapolation"] = _ordered({g: stats(ks) for g, ks in groups.items()})
+    return out
 
 
 def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
@@ -519,7 +578,10 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers
     out["per_object"] = {
         o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for _, o in objs
     }
-    out["per_episode"] = [r.record() for r in results]
+    ood = extrapolation_groups()
+    if any(r.object in ood for r in results):
+        out["by_extrapolation"] = by_extrapolation(results, ood)
+    out["per_episode"] = [r.record() | {"extrapolates": list(ood.get(r.object, ()))} for r in results]
     out["versions"] = versions()
     out["machine"] = machine()
     return out

@@ -31,6 +31,13 @@ full-stack test objects against stage 6's 0.23; docs/planner.md, "Stage 11"); at
 actor underfits ("Stage 10"). :mod:`planner.trace` shows where a student still fails, and
 :mod:`planner.fit_study` compares fitting settings on the samples ``--save-data`` keeps.
 
+With ``--fresh-objects N`` every round also runs on N objects drawn afresh by the object
+generator from the **training** ranges (:func:`draw_fresh_objects`; seeds 40000+, disjoint from
+the stored sets and the geometry bank, never the test ranges), so the student meets new geometry
+every round instead of the same 45 training objects. Each fresh object is new to the student
+that drives it, so the round's ``student_success_fresh`` is a held-out figure on training-range
+geometry.
+
 ``python -m planner.imitation --init planner/checkpoints/stage6/planner.pt --out-dir runs/dagger_lr
 --rounds ideal:0.5:2 ideal:0.2:2 ideal:0.1:2x12 --teacher feedback --epochs 20 --batch 1024 --grasp-weight 5
 --lr 1e-2 --cosine --max-wall-s 2360``
@@ -174,17 +181,67 @@ class EpisodeData:
     weights: np.ndarray = field(repr=False)
 
 
+#: First seed of the objects :func:`draw_fresh_objects` draws; the stored sets use 1000+ (train)
+#: and 5000+ (test), the geometry bank 20000+. Round K draws from ``FRESH_SEED0 + 1000 K`` on.
+FRESH_SEED0 = 40000
+FRESH_SEEDS_PER_ROUND = 1000
+
+
+def draw_fresh_objects(n: int, round_index: int, out_dir: Path, seed0: int = FRESH_SEED0) -> list[Path]:
+    """Draw ``n`` objects from the training ranges for DAgger round ``round_index`` and write
+    them (model ``.xml`` and annotation ``.json``) into ``out_dir``; returns the annotation paths.
+
+    The objects cycle over the 15 (articulation, handle) types as the stored training set does;
+    a seed with no valid draw is skipped. Deterministic in ``(n, round_index, seed0)``."""
+    from assets.build import build
+    from assets.generate import write_json
+    from assets.sampling import sample_object
+    from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES, annotation_to_dict
+
+    if not 0 <= n <= FRESH_SEEDS_PER_ROUND // 2:
+        raise ConfigError(f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {n}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    paths: list[Path] = []
+    base = seed0 + FRESH_SEEDS_PER_ROUND * round_index
+    for attempt in range(FRESH_SEEDS_PER_ROUND):
+        if len(paths) == n:
+            break
+        k = len(paths)
+        joint_type, direction = ARTICULATION_TYPES[k % len(ARTICULATION_TYPES)]
+        handle = HANDLE_TYPES[(k // len(ARTICULATION_TYPES)) % len(HANDLE_TYPES)]
+        token = "drawer" if joint_type == "prismatic" else direction
+        name = f"fresh_r{round_index:02d}_{k:03d}_{token}_{handle}"
+        try:
+            xml, ann = build(sample_object(name, "train", base + attempt, joint_type, direction, handle))
+        except RuntimeError:
+            continue  # no valid draw for this seed
+        (out_dir / f"{name}.xml").write_text(xml, encoding="utf-8")
+        write_json(out_dir / f"{name}.json", annotation_to_dict(ann, f"{name}.xml"))
+        paths.append(out_dir / f"{name}.json")
+    if len(paths) < n:
+        raise RuntimeError(f"round {round_index}: only {len(paths)} of {n} fresh objects drawn")
+    return paths
+
+
+def load_objects(split: str, extra: tuple[str, ...] = ()) -> list[Any]:
+    """The objects of ``split`` followed by those whose annotation files ``extra`` names."""
+    from openheart.objects import load_object
+    from planner.articulated import from_catalogue, list_objects
+
+    return list_objects(split) + [from_catalogue(load_object(Path(p))) for p in extra]
+
+
 _w: dict[str, Any] = {}
 
 
-def _init(checkpoint: str, beta: float, split: str, teacher: str, grasp_weight: float) -> None:
-    from planner.articulated import list_objects
-
+def _init(
+    checkpoint: str, beta: float, split: str, teacher: str, grasp_weight: float, extra: tuple[str, ...] = ()
+) -> None:
     torch.set_num_threads(1)
     student = LearnedPlanner.from_checkpoint(checkpoint)
     planner = DaggerPlanner(student, beta, teacher)
     planner.grasp_weight = grasp_weight
-    _w.update(planner=planner, objs=list_objects(split))
+    _w.update(planner=planner, objs=load_objects(split, extra))
 
 
 def _episode(job: tuple[int, int, str]) -> EpisodeData:
@@ -216,19 +273,20 @@ def collect(
     workers: int,
     teacher: str = "scripted",
     grasp_weight: float = 1.0,
+    extra: tuple[str, ...] = (),
 ) -> list[EpisodeData]:
-    """Run one round's episodes in ``workers`` processes."""
+    """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
+    whose annotation files ``extra`` names."""
     from tqdm import tqdm
 
     from openheart.evaluation import episode_seed
-    from planner.articulated import list_objects
 
-    n_obj = len(list_objects(split))
+    n_obj = len(load_objects(split, extra))
     jobs = [(i, episode_seed(seed, i, e), rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
     with mp.get_context("spawn").Pool(
-        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight)
+        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra)
     ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
@@ -340,8 +398,12 @@ def run(
     cosine: bool = False,
     max_wall_s: float | None = None,
     save_data: bool = False,
+    fresh_objects: int = 0,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
+
+    With ``fresh_objects`` N > 0, round K also runs on N objects drawn from the training ranges
+    for it (:func:`draw_fresh_objects`, written to ``out_dir/round_K/objects/``).
 
     With ``max_wall_s``, a round starts only if the run's wall-clock after it, at the length of
     the round before, stays within ``max_wall_s``; the rounds not run are reported. With
@@ -368,6 +430,7 @@ def run(
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
         "max_wall_s": max_wall_s,
+        "fresh_objects": fresh_objects,
         "rounds": [],
     }
     last_round_s = 0.0
@@ -377,7 +440,12 @@ def run(
             report["rounds_skipped"] = len(rounds) - k
             print(f"stopping before round {k + 1}: the wall-clock budget of {max_wall_s:.0f} s would be exceeded")
             break
-        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight)
+        extra: tuple[str, ...] = ()
+        if fresh_objects:
+            folder = out_dir / f"round_{k + 1}" / "objects"
+            extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
+        fresh_names = {Path(q).stem for q in extra}
+        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         pool_w += [d.weights for d in data]
@@ -413,6 +481,8 @@ def run(
             "student_episodes": len(by_student),
             "student_success": _rate(by_student, "success"),
             "student_falls": int(sum(d.fell for d in by_student)),
+            "student_success_split": _rate([d for d in by_student if d.object not in fresh_names], "success"),
+            "student_success_fresh": _rate([d for d in by_student if d.object in fresh_names], "success"),
             **fit,
             "wall_s": time.time() - t0,
             "checkpoint": str(ckpt),
@@ -457,6 +527,12 @@ def main(argv: list[str] | None = None) -> None:
         help="start a round only if the run would still end within this many seconds (at the last round's length)",
     )
     p.add_argument("--save-data", action="store_true", help="write each round's samples to round_K/data.npz")
+    p.add_argument(
+        "--fresh-objects",
+        type=int,
+        default=0,
+        help="per round, also run on this many objects drawn afresh from the training ranges",
+    )
     p.add_argument("--action-std", type=float, default=None, help="set the actor's action std after fitting")
     p.add_argument(
         "--teacher",
@@ -482,6 +558,7 @@ def main(argv: list[str] | None = None) -> None:
         a.cosine,
         a.max_wall_s,
         a.save_data,
+        a.fresh_objects,
     )
 
 

@@ -81,13 +81,19 @@ def plot(run_dir: Path, out: Path, window: int = 25) -> None:
 def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
     """Per round of a DAgger run: student- and teacher-driven success, and the held-out fit loss.
 
-    Round k's student-driven success is that of the student fitted after round k - 1."""
+    Round k's student-driven success is that of the student fitted after round k - 1. A run with
+    fresh objects (``--fresh-objects``) also shows the success on them alone: geometry the
+    student has not met before."""
     plt = _pyplot()
     rounds = json.loads(report.read_text())["rounds"]
     base = json.loads(baseline.read_text())["rounds"] if baseline is not None else []
     k = [r["round"] for r in rounds]
     fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
-    for key, label in (("student_success", "student drives"), ("expert_success", "teacher drives")):
+    for key, label in (
+        ("student_success", "student drives"),
+        ("student_success_fresh", "student drives, fresh objects only"),
+        ("expert_success", "teacher drives"),
+    ):
         pts = [(r["round"], r[key]) for r in rounds if r.get(key) is not None]
         if pts:
             a.plot(*zip(*pts), marker="o", label=label)

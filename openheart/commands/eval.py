@@ -119,7 +119,7 @@ def _shown(path: Path) -> str:
 
 def _compare(args: argparse.Namespace) -> int:
     from openheart.errors import ConfigError
-    from openheart.evaluation import paired_comparison
+    from openheart.evaluation import extrapolation_groups, paired_comparison
 
     reports = []
     for name, path in (("A", args.a), ("B", args.b)):
@@ -127,16 +127,16 @@ def _compare(args: argparse.Namespace) -> int:
             reports.append(json.loads(path.read_text()))
         except (OSError, json.JSONDecodeError) as e:
             raise ConfigError(f"report {name} ({path}): not a readable eval JSON: {e}") from e
-    out = paired_comparison(*reports)
+    out = paired_comparison(*reports, ood=extrapolation_groups())
     if args.json:
         print(json.dumps(out))
         return 0
     print(f"{out['pairs']} paired episodes (only in A: {out['only_in_a']}, only in B: {out['only_in_b']})")
-    rows = [("all", out), *out["by_direction"].items()]
-    print(f"{'':8} {'pairs':>5} {'A':>6} {'B':>6} {'gained':>6} {'lost':>5} {'McNemar p':>9}")
+    rows = [("all", out), *out["by_direction"].items(), *out.get("by_extrapolation", {}).items()]
+    print(f"{'':13} {'pairs':>5} {'A':>6} {'B':>6} {'gained':>6} {'lost':>5} {'McNemar p':>9}")
     for name, r in rows:
         print(
-            f"{name:8} {r['pairs']:5d} {r['success_a']:6.3f} {r['success_b']:6.3f} "
+            f"{name:13} {r['pairs']:5d} {r['success_a']:6.3f} {r['success_b']:6.3f} "
             f"{r['gained']:6d} {r['lost']:5d} {r['mcnemar_p']:9.3f}"
         )
     return 0

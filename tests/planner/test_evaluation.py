@@ -11,7 +11,9 @@ from openheart.evaluation import (
     EpisodeResult,
     EvalConfig,
     RegraspCounter,
+    by_extrapolation,
     evaluate,
+    extrapolation_groups,
     fall_causes,
     paired_comparison,
     run_episode,
@@ -261,3 +263,40 @@ def test_paired_comparison_refuses_reports_it_cannot_pair() -> None:
         paired_comparison({"per_episode": ["not a record"]}, a)
     with pytest.raises(ConfigError, match="same --seed"):
         paired_comparison(a, _report({("left_a", 0): True}, seed=7))
+
+
+def test_by_extrapolation_splits_in_range_from_extrapolating_objects() -> None:
+    def res(name: str, ok: bool, fell: bool = False) -> EpisodeResult:
+        return EpisodeResult(object=name, success=ok, open_fraction=0.5 if ok else 0.0, fell=fell)
+
+    ood = {"a": (), "b": ("size",), "c": ("size", "handle")}
+    out = by_extrapolation([res("a", True), res("a", False), res("b", True), res("c", False, fell=True)], ood)
+    assert list(out) == ["in_range", "extrapolating", "size", "handle"]
+    assert out["in_range"] == {"episodes": 2, "success_rate": 0.5, "mean_open_fraction": 0.25, "falls": 0}
+    assert out["extrapolating"]["episodes"] == 2 and out["extrapolating"]["falls"] == 1
+    assert out["size"]["success_rate"] == 0.5 and out["handle"]["success_rate"] == 0.0
+    # An object the map does not know counts as in range (the training split, user objects).
+    assert by_extrapolation([res("zz", True)], ood)["in_range"]["episodes"] == 1
+
+
+def test_the_stored_test_split_extrapolates_three_objects_in_four() -> None:
+    ood = extrapolation_groups()
+    test = [n for n in ood if n.startswith("test_")]
+    assert len(test) == 30
+    assert sum(bool(ood[n]) for n in test) == 21  # assets/generate.py: a quarter stays in range, by chance
+    assert not any(ood[n] for n in ood if n.startswith("train_"))
+
+
+def test_paired_comparison_by_extrapolation() -> None:
+    a = _report({("left_a", 0): False, ("left_a", 1): True, ("up_b", 0): False})
+    b = _report({("left_a", 0): True, ("left_a", 1): True, ("up_b", 0): True})
+    out = paired_comparison(a, b, ood={"left_a": (), "up_b": ("placement",)})
+    ext = out["by_extrapolation"]
+    assert list(ext) == ["in_range", "extrapolating", "placement"]
+    assert (ext["in_range"]["pairs"], ext["in_range"]["gained"]) == (2, 1)
+    assert (ext["placement"]["pairs"], ext["placement"]["gained"], ext["placement"]["lost"]) == (1, 1, 0)
+    # The records' own "extrapolates" field wins over the map; without either there is no split.
+    for r in a["per_episode"]:
+        r["extrapolates"] = ["size"]
+    assert list(paired_comparison(a, b, ood={"left_a": ()})["by_extrapolation"]) == ["extrapolating", "size"]
+    assert "by_extrapolation" not in paired_comparison(_report({("x", 0): True}), _report({("x", 0): False}))

@@ -138,3 +138,51 @@ def test_fit_actor_weights_samples():
     w = torch.cat([torch.full((200,), 3.0), torch.ones(200)])
     fit_actor(actor, x, y, epochs=300, lr=1e-2, seed=0, batch=400, weights=w)
     assert float(actor(torch.ones(1, 1))) == pytest.approx(0.5, abs=0.02)
+
+
+def test_fresh_objects_are_new_training_range_draws_and_reproduce(tmp_path):
+    import json
+
+    from assets.sampling import HANDLE_Z_TRAIN
+    from openheart.objects import list_objects as stored
+    from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES
+    from planner.imitation import FRESH_SEED0, draw_fresh_objects, load_objects
+
+    paths = draw_fresh_objects(16, 1, tmp_path / "a")
+    assert len(paths) == 16 and all(p.is_file() and p.with_suffix(".xml").is_file() for p in paths)
+    objs = load_objects("train", tuple(str(p) for p in paths))
+    n_train = len(stored("train"))
+    fresh = objs[n_train:]
+    assert len(objs) == n_train + 16
+    # The types cycle as the stored training set's do: 5 articulation types, then the next handle type.
+    for k, o in enumerate(fresh):
+        joint_type, direction = ARTICULATION_TYPES[k % 5]
+        assert o.joint_type == joint_type and o.opening_direction == direction
+        assert o.handle_type == HANDLE_TYPES[(k // 5) % 3]
+        # Training ranges: the handle height lies in the training band.
+        z = o.handle_corners_world[:, 2].mean()
+        assert HANDLE_Z_TRAIN[0] - 1e-6 <= z <= HANDLE_Z_TRAIN[1] + 1e-6
+    # No stored object's seed is reused, and the same round draws the same files again.
+    assert FRESH_SEED0 > max(i.seed for i in stored())
+    again = draw_fresh_objects(16, 1, tmp_path / "b")
+    assert [p.read_text() for p in paths] == [p.read_text() for p in again]
+    other = draw_fresh_objects(16, 2, tmp_path / "c")
+    first = json.loads(paths[0].read_text())["handle"]
+    assert first != json.loads(other[0].read_text())["handle"]
+    with pytest.raises(ConfigError):
+        draw_fresh_objects(-1, 1, tmp_path / "d")
+
+
+def test_dagger_workers_run_episodes_on_fresh_objects(tmp_path):
+    from planner import imitation
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    paths = imitation.draw_fresh_objects(1, 3, tmp_path)
+    imitation._init(str(DEFAULT_CHECKPOINT), 1.0, "train", "feedback", 5.0, (str(paths[0]),))
+    objs = imitation._w["objs"]
+    assert objs[-1].name == paths[0].stem
+    d = imitation._episode((len(objs) - 1, 11, "ideal"))
+    assert d.object == paths[0].stem and d.expert_drives
+    assert d.inputs.shape[0] == d.labels.shape[0] == 750
+    # The feedback teacher grasps on every fresh object, so some labels carry the grasp weight.
+    assert set(np.unique(d.weights)) <= {1.0, 5.0} and (d.weights == 5.0).any()
