@@ -409,6 +409,10 @@ def run(
     the round before, stays within ``max_wall_s``; the rounds not run are reported. With
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again."""
+    if not 0 <= fresh_objects <= FRESH_SEEDS_PER_ROUND // 2:
+        raise ConfigError(
+            f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {fresh_objects}"
+        )
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)

@@ -88,9 +88,14 @@ def test_run_stops_at_the_wall_clock_budget(tmp_path):
     from planner.imitation import run
     from planner.policy import DEFAULT_CHECKPOINT
 
-    rep = run(Path(DEFAULT_CHECKPOINT), tmp_path / "dagger", [Round("ideal", 0.1, 1)] * 3, max_wall_s=0.0)
-    assert rep["rounds"] == [] and rep["rounds_skipped"] == 3
+    rep = run(
+        Path(DEFAULT_CHECKPOINT), tmp_path / "dagger", [Round("ideal", 0.1, 1)] * 3, max_wall_s=0.0, fresh_objects=4
+    )
+    assert rep["rounds"] == [] and rep["rounds_skipped"] == 3 and rep["fresh_objects"] == 4
     assert (tmp_path / "dagger" / "round_0" / "student.pt").is_file()
+    with pytest.raises(ConfigError, match="fresh objects"):  # refused before any work
+        run(Path(DEFAULT_CHECKPOINT), tmp_path / "bad", [Round("ideal", 0.1, 1)], fresh_objects=501)
+    assert not (tmp_path / "bad").exists()
 
 
 def test_fit_actor_learns_a_linear_map():
