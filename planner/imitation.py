@@ -26,7 +26,7 @@ With ``--teacher feedback`` (the default) the labels come from
 :class:`planner.teacher.FeedbackTeacher`, a state-feedback teacher with privileged simulator
 facts (0.82 on the tracker). With its 2 / 3 cm close region the students close on the handle
 and pull (docs/planner.md, "Stage 9"). Ten rounds of two episodes per object from the stage-6
-checkpoint, each fitted at rate 1e-2 with cosine annealing, made the committed one (0.41 on the
+checkpoint, each fitted at rate 1e-2 with cosine annealing, made stage 11 (0.41 on the
 full-stack test objects against stage 6's 0.23; docs/planner.md, "Stage 11"); at rate 1e-3 the
 actor underfits ("Stage 10"). :mod:`planner.trace` shows where a student still fails, and
 :mod:`planner.fit_study` compares fitting settings on the samples ``--save-data`` keeps.
@@ -36,11 +36,13 @@ generator from the **training** ranges (:func:`draw_fresh_objects`; seeds 40000+
 the stored sets and the geometry bank, never the test ranges), so the student meets new geometry
 every round instead of the same 45 training objects. Each fresh object is new to the student
 that drives it, so the round's ``student_success_fresh`` is a held-out figure on training-range
-geometry.
+geometry. Run after an ArtIEst consolidation with the geometry bank (``python -m
+planner.consolidate ... --bank 1500``), it made the committed checkpoint (0.50 on the full-stack
+test objects; docs/planner.md, "Stage 14"):
 
-``python -m planner.imitation --init planner/checkpoints/stage6/planner.pt --out-dir runs/dagger_lr
---rounds ideal:0.5:2 ideal:0.2:2 ideal:0.1:2x12 --teacher feedback --epochs 20 --batch 1024 --grasp-weight 5
---lr 1e-2 --cosine --max-wall-s 2360``
+``python -m planner.imitation --init runs/stage6_bank/planner.pt --out-dir runs/dagger_bank_fresh
+--rounds ideal:0.5:1 ideal:0.2:1 ideal:0.1:1x12 --fresh-objects 45 --teacher feedback --epochs 20 --batch 512
+--grasp-weight 5 --lr 5e-3 --cosine --max-wall-s 2245``
 """
 
 from __future__ import annotations
@@ -410,9 +412,7 @@ def run(
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again."""
     if not 0 <= fresh_objects <= FRESH_SEEDS_PER_ROUND // 2:
-        raise ConfigError(
-            f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {fresh_objects}"
-        )
+        raise ConfigError(f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {fresh_objects}")
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)

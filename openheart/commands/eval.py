@@ -127,7 +127,7 @@ def _compare(args: argparse.Namespace) -> int:
             reports.append(json.loads(path.read_text()))
         except (OSError, json.JSONDecodeError) as e:
             raise ConfigError(f"report {name} ({path}): not a readable eval JSON: {e}") from e
-    out = paired_comparison(*reports, ood=extrapolation_groups())
+    out = paired_comparison(reports[0], reports[1], ood=extrapolation_groups())
     if args.json:
         print(json.dumps(out))
         return 0

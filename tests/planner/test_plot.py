@@ -12,8 +12,14 @@ from planner.plot import main, plot_dagger
 
 def test_a_dagger_report_becomes_a_png(tmp_path: Path) -> None:
     rounds = [
-        {"round": 1, "student_success": 0.3, "student_success_fresh": 0.2, "expert_success": 0.8, "loss_val": 0.01,
-         "loss_train": 0.009},
+        {
+            "round": 1,
+            "student_success": 0.3,
+            "student_success_fresh": 0.2,
+            "expert_success": 0.8,
+            "loss_val": 0.01,
+            "loss_train": 0.009,
+        },
         {"round": 2, "student_success": None, "expert_success": 0.7, "loss_val": 0.008, "loss_train": 0.008},
     ]
     (tmp_path / "dagger.json").write_text(json.dumps({"rounds": rounds}))
