@@ -581,7 +581,10 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers
     ood = extrapolation_groups()
     if any(r.object in ood for r in results):
         out["by_extrapolation"] = by_extrapolation(results, ood)
-    out["per_episode"] = [r.record() | {"extrapolates": list(ood.get(r.object, ()))} for r in results]
+    # Only where the catalogue knows the object: a user's object is neither in range nor not.
+    out["per_episode"] = [
+        r.record() | ({"extrapolates": list(ood[r.object])} if r.object in ood else {}) for r in results
+    ]
     out["versions"] = versions()
     out["machine"] = machine()
     return out

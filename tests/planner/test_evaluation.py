@@ -300,3 +300,19 @@ def test_paired_comparison_by_extrapolation() -> None:
         r["extrapolates"] = ["size"]
     assert list(paired_comparison(a, b, ood={"left_a": ()})["by_extrapolation"]) == ["extrapolating", "size"]
     assert "by_extrapolation" not in paired_comparison(_report({("x", 0): True}), _report({("x", 0): False}))
+
+
+def test_a_test_split_report_names_what_each_object_extrapolates() -> None:
+    from functools import partial
+
+    from planner.scripted import ScriptedPlanner
+
+    ood = extrapolation_groups()
+    cfg = EvalConfig(split="test", episodes=1, objects=4, low_level="ideal", episode_s=0.2)
+    out = evaluate(cfg, partial(ScriptedPlanner, "handle"))
+    for r in out["per_episode"]:
+        assert r["extrapolates"] == list(ood[r["object"]])
+    n_in = sum(not r["extrapolates"] for r in out["per_episode"])
+    assert out["by_extrapolation"].get("in_range", {"episodes": 0})["episodes"] == n_in
+    if n_in < 4:
+        assert out["by_extrapolation"]["extrapolating"]["episodes"] == 4 - n_in
