@@ -22,6 +22,7 @@ import numpy as np
 
 from assets.build import static_opening_force_n
 from assets.params import HandleParams, JointParams, ObjectParams
+from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES
 
 #: The largest static force [N] along the handle's motion any object needs.
 MAX_HOLD_FORCE_N = 8.0
@@ -165,6 +166,13 @@ def sample_object(
         if p is not None and z_lo <= p.handle.z_m <= z_hi:
             return _limit_force(p)
     raise RuntimeError(f"{name}: no valid object in 200 draws (seed {seed}); widen the ranges")
+
+
+def cycled_type(k: int) -> tuple[str, str, str]:
+    """The ``k``-th (joint type, opening direction, handle type) of a generated set that cycles
+    over the 5 articulation types first, then the 3 handle types (15 in all)."""
+    joint_type, direction = ARTICULATION_TYPES[k % len(ARTICULATION_TYPES)]
+    return joint_type, direction, HANDLE_TYPES[(k // len(ARTICULATION_TYPES)) % len(HANDLE_TYPES)]
 
 
 def _colours(d: Draw) -> dict[str, Any]:

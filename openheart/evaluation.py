@@ -381,17 +381,7 @@ def by_extrapolation(results: list[EpisodeResult], ood: dict[str, tuple[str, ...
     for r in results:
         for k in _extrapolation_keys(ood.get(r.object, ())):
             keyed.setdefault(k, []).append(r)
-    return _ordered(
-        {
-            k: {
-                "episodes": len(rs),
-                "success_rate": float(np.mean([r.success for r in rs])),
-                "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
-                "falls": int(sum(r.fell for r in rs)),
-            }
-            for k, rs in keyed.items()
-        }
-    )
+    return _ordered({k: _group_summary(rs) for k, rs in keyed.items()})
 
 
 def paired_comparison(
@@ -487,16 +477,17 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
 def by_direction(results: list[EpisodeResult]) -> dict[str, dict[str, Any]]:
     """Episodes, success rate, mean open fraction and falls per opening direction (a policy can
     open one kind of object and none of another: the overall rate hides it)."""
-    out: dict[str, dict[str, Any]] = {}
-    for d in sorted({r.direction for r in results}):
-        rs = [r for r in results if r.direction == d]
-        out[d] = {
-            "episodes": len(rs),
-            "success_rate": float(np.mean([r.success for r in rs])),
-            "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
-            "falls": int(sum(r.fell for r in rs)),
-        }
-    return out
+    return {d: _group_summary([r for r in results if r.direction == d]) for d in sorted({r.direction for r in results})}
+
+
+def _group_summary(rs: list[EpisodeResult]) -> dict[str, Any]:
+    """Episodes, success rate, mean open fraction and falls of one group of episodes."""
+    return {
+        "episodes": len(rs),
+        "success_rate": float(np.mean([r.success for r in rs])),
+        "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
+        "falls": int(sum(r.fell for r in rs)),
+    }
 
 
 def _objects(cfg: EvalConfig) -> list[tuple[int, Any]]:

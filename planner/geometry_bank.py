@@ -20,14 +20,12 @@ def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarr
     """(handle corners, panel corners, alpha) of ``n`` generated objects, cycling over the
     15 (articulation, handle) types, drawn from the training ranges."""
     from assets.build import build
-    from assets.sampling import sample_object
-    from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES
+    from assets.sampling import cycled_type, sample_object
 
     out = []
     k = 0
     while len(out) < n:
-        joint_type, direction = ARTICULATION_TYPES[k % len(ARTICULATION_TYPES)]
-        handle = HANDLE_TYPES[(k // len(ARTICULATION_TYPES)) % len(HANDLE_TYPES)]
+        joint_type, direction, handle = cycled_type(k)
         try:
             _, ann = build(sample_object(f"bank_{k}", "train", seed0 + k, joint_type, direction, handle))
             out.append((ann.handle_corners_world, ann.panel_corners_world, ann.alpha_world))

@@ -189,19 +189,24 @@ FRESH_SEED0 = 40000
 FRESH_SEEDS_PER_ROUND = 1000
 
 
+def _check_fresh_count(n: int) -> None:
+    if not 0 <= n <= FRESH_SEEDS_PER_ROUND // 2:
+        raise ConfigError(f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {n}")
+
+
 def draw_fresh_objects(n: int, round_index: int, out_dir: Path, seed0: int = FRESH_SEED0) -> list[Path]:
     """Draw ``n`` objects from the training ranges for DAgger round ``round_index`` and write
     them (model ``.xml`` and annotation ``.json``) into ``out_dir``; returns the annotation paths.
 
-    The objects cycle over the 15 (articulation, handle) types as the stored training set does;
-    a seed with no valid draw is skipped. Deterministic in ``(n, round_index, seed0)``."""
+    The objects cycle over the 15 (articulation, handle) types as the geometry bank's do
+    (:func:`assets.sampling.cycled_type`); a seed with no valid draw is skipped. Deterministic in
+    ``(n, round_index, seed0)``."""
     from assets.build import build
     from assets.generate import write_json
-    from assets.sampling import sample_object
-    from openheart.objects_format import ARTICULATION_TYPES, HANDLE_TYPES, annotation_to_dict
+    from assets.sampling import cycled_type, sample_object
+    from openheart.objects_format import annotation_to_dict
 
-    if not 0 <= n <= FRESH_SEEDS_PER_ROUND // 2:
-        raise ConfigError(f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {n}")
+    _check_fresh_count(n)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths: list[Path] = []
     base = seed0 + FRESH_SEEDS_PER_ROUND * round_index
@@ -209,8 +214,7 @@ def draw_fresh_objects(n: int, round_index: int, out_dir: Path, seed0: int = FRE
         if len(paths) == n:
             break
         k = len(paths)
-        joint_type, direction = ARTICULATION_TYPES[k % len(ARTICULATION_TYPES)]
-        handle = HANDLE_TYPES[(k // len(ARTICULATION_TYPES)) % len(HANDLE_TYPES)]
+        joint_type, direction, handle = cycled_type(k)
         token = "drawer" if joint_type == "prismatic" else direction
         name = f"fresh_r{round_index:02d}_{k:03d}_{token}_{handle}"
         try:
@@ -411,8 +415,7 @@ def run(
     the round before, stays within ``max_wall_s``; the rounds not run are reported. With
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again."""
-    if not 0 <= fresh_objects <= FRESH_SEEDS_PER_ROUND // 2:
-        raise ConfigError(f"fresh objects per round must lie in [0, {FRESH_SEEDS_PER_ROUND // 2}], got {fresh_objects}")
+    _check_fresh_count(fresh_objects)  # before any work
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)

@@ -159,7 +159,7 @@ def test_fresh_objects_are_new_training_range_draws_and_reproduce(tmp_path):
     n_train = len(stored("train"))
     fresh = objs[n_train:]
     assert len(objs) == n_train + 16
-    # The types cycle as the stored training set's do: 5 articulation types, then the next handle type.
+    # The types cycle as the geometry bank's do: 5 articulation types, then the next handle type.
     for k, o in enumerate(fresh):
         joint_type, direction = ARTICULATION_TYPES[k % 5]
         assert o.joint_type == joint_type and o.opening_direction == direction
