@@ -10,6 +10,9 @@ only through its estimates:
   fingers come to rest): pull, with an EE target ``pull_lead_m`` ahead of the handle along the handle's current opening direction (ground truth; the actor has ArtIEst's
   alpha_mix, the vector to the joint axis, for it), and back the base up once the arm has drawn in;
 * **closed but not holding** (a slip, or closed on nothing): open the gripper and back off;
+* **a stalled pull** (with privileged facts: the handle has barely moved for ``stall_s`` and not
+  both fingers are on it, say one finger hooked beside it): let go, back off to the pre-grasp
+  point until the fingers are open, and grasp again;
 * **far from the stand-off** (and the EE away from the handle): walk there, EE at its default;
 * otherwise **reach**: an EE target on the way to a point ``pre_grasp_m`` in front of the
   handle, closing in on the handle as the EE comes onto the handle's normal line (a funnel);
@@ -74,6 +77,13 @@ class TeacherConfig:
     settle_mps: finger speed below which closing fingers count as resting [m/s].
     back_up_x_m: while pulling, the base backs up once the EE is nearer than this in front of
         the base (heading frame) [m]; back_up_mps: at this speed.
+    stall_s, stall_mps: with privileged facts, a pull that has gone on for ``stall_s`` while the
+        handle, its speed along the opening direction smoothed over ``stall_s``, moves slower
+        than ``stall_mps``, and not both fingers are on the handle, lets go and grasps again
+        [s], [m/s].
+    release_open_m: after letting go, the gripper stays open and the EE backs off until the
+        fingers are this far apart [m] ...
+    release_out_m: ... and the EE is this far out from the handle along its normal [m].
     """
 
     standoff_m: float = 0.50
@@ -99,6 +109,10 @@ class TeacherConfig:
     settle_mps: float = 0.01
     back_up_x_m: float = 0.35
     back_up_mps: float = 0.15
+    stall_s: float = 1.0
+    stall_mps: float = 0.01
+    release_open_m: float = 0.06
+    release_out_m: float = 0.06
 
 
 @dataclass(frozen=True)
@@ -165,6 +179,10 @@ class FeedbackTeacher:
         self._prev_finger_m: float | None = None
         self._walking = True
         self._seq = 0
+        self._prev_hc: np.ndarray | None = None
+        self._speed = 0.0
+        self._pull_steps = 0
+        self._releasing = False
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         del seed  # deterministic
@@ -172,6 +190,7 @@ class FeedbackTeacher:
         self.handle = handle_frame(perception) if has_object else None
         self._priv, self._prev_close, self._prev_finger_m = None, False, None
         self._walking, self._seq, self.mode = True, 0, "stand"
+        self._prev_hc, self._speed, self._pull_steps, self._releasing = None, 0.0, 0, False
 
     def see_privileged(self, priv: Privileged) -> None:
         """This step's privileged facts (call before :meth:`act`)."""
@@ -211,7 +230,28 @@ class FeedbackTeacher:
         close = False
         ee_goal = ee
         quat_w = grasp_rot
-        if self._prev_close and to_handle < cfg.hold_m:
+        if priv is not None:
+            # How fast the handle moves along its opening direction, smoothed over stall_s.
+            v = 0.0 if self._prev_hc is None else float((hc - self._prev_hc) @ pull_dir) / self.control_dt_s
+            self._prev_hc = hc.copy()
+            a = min(1.0, self.control_dt_s / cfg.stall_s)
+            self._speed = (1.0 - a) * self._speed + a * v
+            # A pull that has stalled without both fingers on the handle (on nothing, or one
+            # finger hooked beside it) is no grasp: let go and grasp again.
+            self._pull_steps = self._pull_steps + 1 if self.mode == "pull" else 0
+            if (
+                self._pull_steps * self.control_dt_s > cfg.stall_s
+                and self._speed < cfg.stall_mps
+                and not priv.on_handle
+            ):
+                self._releasing = True
+        if self._releasing:
+            out = float((ee - hc) @ normal)
+            self._releasing = finger < cfg.release_open_m or out < cfg.release_out_m
+        if self._releasing:
+            self.mode = "release"
+            ee_goal = _toward(ee, hc + cfg.pre_grasp_m * normal, cfg.lead_m)
+        elif self._prev_close and to_handle < cfg.hold_m:
             on = priv.on_handle if priv is not None else False
             holding = self.mode == "pull" or on or finger_speed < cfg.settle_mps
             close = True

@@ -102,3 +102,67 @@ def test_targets_lead_toward_the_goal_and_correct_a_steady_error_near_it() -> No
     np.testing.assert_allclose(_toward(np.array([0.99, 0.0, 0.0]), goal, 0.15, 0.02), [1.01, 0.0, 0.0])
     np.testing.assert_allclose(_toward(np.array([0.9, 0.0, 0.0]), goal, 0.15, 0.02), [1.02, 0.0, 0.0])
     np.testing.assert_allclose(_toward(np.array([0.9, 0.0, 0.0]), goal, 0.15), goal)
+
+
+def test_a_stalled_pull_without_both_fingers_on_the_handle_lets_go_and_grasps_again() -> None:
+    """A pull whose handle does not move while not both fingers are on it (one finger hooked
+    beside the handle, say) is no grasp: after ``stall_s`` the teacher opens the gripper and
+    backs off. With both fingers on the handle, a stalled pull goes on."""
+    from dataclasses import replace
+
+    from openheart.evaluation import run_episode
+    from planner.teacher import Privileged
+
+    class FirstPull(FeedbackTeacher):
+        """Keeps the state, perception and privileged facts of the first pulling step."""
+
+        at: tuple | None = None
+
+        def see_privileged(self, priv: Privileged) -> None:
+            super().see_privileged(priv)
+            self.priv = priv
+
+        def act(self, state, perception, prev_close=None):
+            c = super().act(state, perception, prev_close)
+            if self.mode == "pull" and self.at is None:
+                self.at = (state, perception, self.priv)
+            return c
+
+    rec = FirstPull()
+    run_episode(_by_name("train", "train_13_drawer_handle"), rec, "ideal", seed=3, episode_s=8.0)
+    assert rec.at is not None
+    state, perception, priv = rec.at
+    cfg = TeacherConfig()
+    steps = round(cfg.stall_s / FeedbackTeacher.control_dt_s)
+
+    def replay(on_handle: bool, n: int) -> tuple[list[str], list[Command]]:
+        """The same pulling state ``n`` times over: the handle stays where it is."""
+        t = FeedbackTeacher()
+        t.reset(state, perception, 0)
+        modes, cmds = [], []
+        for _ in range(n):
+            t.see_privileged(replace(priv, on_handle=on_handle))
+            cmds.append(t.act(state, perception, prev_close=True))
+            modes.append(t.mode)
+        return modes, cmds
+
+    modes, cmds = replay(False, 4 * steps)
+    assert modes[0] == "pull" and "release" in modes
+    k = modes.index("release")
+    assert set(modes[:k]) == {"pull"} and k >= steps  # it waited stall_s before letting go
+    assert all(m == "release" for m in modes[k:])  # fingers still closed: it stays letting go
+    assert not any(c.gripper_close for c in cmds[k:]) and all(c.gripper_close for c in cmds[:k])
+    modes, _ = replay(True, 4 * steps)
+    assert set(modes) == {"pull"}
+
+
+def test_a_grasp_with_both_fingers_on_the_handle_pulls_to_the_end() -> None:
+    """The stall rule does not let go of a pull that opens the part: on the tracker the teacher
+    opens the drawer fully with a single grasp."""
+    from openheart.evaluation import run_episode
+
+    t = _Recorder()
+    res = run_episode(_by_name("train", "train_13_drawer_handle"), t, "ideal", seed=3)
+    assert res.success and res.open_fraction == 1.0 and res.regrasps == 0
+    # One grasp: it lets go only once the drawer stops at its limit, and does not grasp again.
+    assert "release" not in t.modes or "pull" not in t.modes[t.modes.index("release") :]
