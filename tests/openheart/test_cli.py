@@ -45,6 +45,27 @@ def test_eval_compare_reads_two_reports_and_refuses_a_broken_one(tmp_path) -> No
     assert r.returncode == 2 and "report B" in r.stderr and "not a readable eval JSON" in r.stderr
 
 
+def test_a_closed_output_pipe_ends_the_command_quietly(tmp_path) -> None:
+    """``openheart eval-compare A B | head`` with the reader gone: no traceback, exit 141."""
+    import os
+
+    row = {"object": "test_00_left_bar", "direction": "left", "episode": 0, "seed": 0, "success": True}
+    (tmp_path / "a.json").write_text(json.dumps({"per_episode": [row]}))
+    r_fd, w_fd = os.pipe()
+    os.close(r_fd)  # every write to stdout now fails with EPIPE
+    try:
+        r = subprocess.run(
+            [sys.executable, "-m", "openheart.cli", "eval-compare", str(tmp_path / "a.json"), str(tmp_path / "a.json")],
+            stdout=w_fd,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=300,
+        )
+    finally:
+        os.close(w_fd)
+    assert r.returncode == 141 and "Traceback" not in r.stderr, r.stderr
+
+
 def test_eval_names_checkpoints_relative_to_the_working_directory(tmp_path, monkeypatch) -> None:
     from pathlib import Path
 
