@@ -65,11 +65,13 @@ from openheart.errors import ConfigError
 from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
-from planner.teacher import FeedbackTeacher, Privileged
+from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig
 
 #: ``scripted``: :class:`planner.scripted.ScriptedPlanner` (a phase clock, perception only);
-#: ``feedback``: :class:`planner.teacher.FeedbackTeacher` (state feedback, privileged facts).
-TEACHERS = ("scripted", "feedback")
+#: ``feedback``: :class:`planner.teacher.FeedbackTeacher` (state feedback, privileged facts);
+#: ``feedback-regrasp``: the same, letting go of a stalled pull to grasp again
+#: (``TeacherConfig.regrasp_on_stall``; docs/planner.md, "Stage 15").
+TEACHERS = ("scripted", "feedback", "feedback-regrasp")
 
 
 class DaggerPlanner:
@@ -91,7 +93,9 @@ class DaggerPlanner:
             raise ConfigError(f"unknown teacher {teacher!r}; choose one of {', '.join(TEACHERS)}")
         self.student, self.beta, self.teacher = student, beta, teacher
         self.expert: ScriptedPlanner | FeedbackTeacher = (
-            ScriptedPlanner("handle") if teacher == "scripted" else FeedbackTeacher()
+            ScriptedPlanner("handle")
+            if teacher == "scripted"
+            else FeedbackTeacher(TeacherConfig(regrasp_on_stall=teacher == "feedback-regrasp"))
         )
         self.expert_drives = True
         self.inputs: list[np.ndarray] = []
@@ -545,7 +549,8 @@ def main(argv: list[str] | None = None) -> None:
         "--teacher",
         choices=TEACHERS,
         default="feedback",
-        help="feedback: state-feedback teacher (planner.teacher); scripted: the phase-clock scripted planner",
+        help="feedback: state-feedback teacher (planner.teacher); feedback-regrasp: the same, letting go of a "
+        "stalled pull to grasp again; scripted: the phase-clock scripted planner",
     )
     a = p.parse_args(argv)
     run(

@@ -10,7 +10,7 @@ only through its estimates:
   fingers come to rest): pull, with an EE target ``pull_lead_m`` ahead of the handle along the handle's current opening direction (ground truth; the actor has ArtIEst's
   alpha_mix, the vector to the joint axis, for it), and back the base up once the arm has drawn in;
 * **closed but not holding** (a slip, or closed on nothing): open the gripper and back off;
-* **a stalled pull** (with privileged facts: the handle has barely moved for ``stall_s`` and not
+* **a stalled pull** (with ``regrasp_on_stall`` and privileged facts: the handle has barely moved for ``stall_s`` and not
   both fingers are on it, say one finger hooked beside it): let go, back off to the pre-grasp
   point until the fingers are open, and grasp again;
 * **far from the stand-off** (and the EE away from the handle): walk there, EE at its default;
@@ -77,7 +77,9 @@ class TeacherConfig:
     settle_mps: finger speed below which closing fingers count as resting [m/s].
     back_up_x_m: while pulling, the base backs up once the EE is nearer than this in front of
         the base (heading frame) [m]; back_up_mps: at this speed.
-    stall_s, stall_mps: with privileged facts, a pull that has gone on for ``stall_s`` while the
+    regrasp_on_stall: let go of a stalled pull and grasp again (below); off by default, as the
+        committed checkpoint's DAgger ran without it (docs/planner.md, "Stage 15").
+    stall_s, stall_mps: with privileged facts and ``regrasp_on_stall``, a pull that has gone on for ``stall_s`` while the
         handle, its speed along the opening direction smoothed over ``stall_s``, moves slower
         than ``stall_mps``, and not both fingers are on the handle, lets go and grasps again
         [s], [m/s].
@@ -109,6 +111,7 @@ class TeacherConfig:
     settle_mps: float = 0.01
     back_up_x_m: float = 0.35
     back_up_mps: float = 0.15
+    regrasp_on_stall: bool = False
     stall_s: float = 1.0
     stall_mps: float = 0.01
     release_open_m: float = 0.06
@@ -240,7 +243,8 @@ class FeedbackTeacher:
             # finger hooked beside it) is no grasp: let go and grasp again.
             self._pull_steps = self._pull_steps + 1 if self.mode == "pull" else 0
             if (
-                self._pull_steps * self.control_dt_s > cfg.stall_s
+                cfg.regrasp_on_stall
+                and self._pull_steps * self.control_dt_s > cfg.stall_s
                 and self._speed < cfg.stall_mps
                 and not priv.on_handle
             ):

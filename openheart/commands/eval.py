@@ -15,10 +15,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--low-level", choices=("qp", "ideal"), default="qp", help="qp: full legged stack")
     p.add_argument(
         "--planner",
-        choices=("learned", "scripted", "teacher"),
+        choices=("learned", "scripted", "teacher", "teacher-regrasp"),
         default="learned",
         help="learned: the PPO planner; scripted: approach, grasp and pull straight back (a baseline); "
-        "teacher: the state-feedback imitation teacher, which reads simulator facts (a reference, not deployable)",
+        "teacher: the state-feedback imitation teacher, which reads simulator facts (a reference, not deployable); "
+        "teacher-regrasp: the same, letting go of a stalled pull to grasp again",
     )
     p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
     p.add_argument(
@@ -75,13 +76,16 @@ def _eval(args: argparse.Namespace) -> int:
         seed=args.seed,
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
     )
-    if args.planner in ("scripted", "teacher"):
+    if args.planner in ("scripted", "teacher", "teacher-regrasp"):
         if args.checkpoint is not None or args.stochastic:
             raise SystemExit("--checkpoint and --stochastic apply to --planner learned only")
         from planner.scripted import ScriptedPlanner
-        from planner.teacher import FeedbackTeacher
+        from planner.teacher import FeedbackTeacher, TeacherConfig
 
-        make_fixed = partial(ScriptedPlanner, "handle") if args.planner == "scripted" else FeedbackTeacher
+        regrasp = TeacherConfig(regrasp_on_stall=args.planner == "teacher-regrasp")
+        make_fixed = (
+            partial(ScriptedPlanner, "handle") if args.planner == "scripted" else partial(FeedbackTeacher, regrasp)
+        )
         out = evaluate(cfg, make_fixed, progress=not args.json, workers=args.workers)
         out["planner"] = args.planner
     else:

@@ -19,8 +19,8 @@ def _by_name(split: str, name: str):
 class _Recorder(FeedbackTeacher):
     """Keeps each step's situation, command and measured EE (heading frame)."""
 
-    def __init__(self) -> None:
-        super().__init__()
+    def __init__(self, config: TeacherConfig | None = None) -> None:
+        super().__init__(config)
         self.modes: list[str] = []
         self.commands: list[Command] = []
         self.ee_heading: list[np.ndarray] = []
@@ -91,6 +91,9 @@ def test_dagger_with_the_feedback_teacher_records_state_feedback_labels() -> Non
 
     with pytest.raises(ConfigError):
         DaggerPlanner(p.student, beta=0.5, teacher="oracle")
+    assert isinstance(p.expert, FeedbackTeacher) and not p.expert.config.regrasp_on_stall
+    q = DaggerPlanner(p.student, beta=0.0, teacher="feedback-regrasp")
+    assert isinstance(q.expert, FeedbackTeacher) and q.expert.config.regrasp_on_stall
 
 
 def test_targets_lead_toward_the_goal_and_correct_a_steady_error_near_it() -> None:
@@ -132,12 +135,12 @@ def test_a_stalled_pull_without_both_fingers_on_the_handle_lets_go_and_grasps_ag
     run_episode(_by_name("train", "train_13_drawer_handle"), rec, "ideal", seed=3, episode_s=8.0)
     assert rec.at is not None
     state, perception, priv = rec.at
-    cfg = TeacherConfig()
+    cfg = TeacherConfig(regrasp_on_stall=True)
     steps = round(cfg.stall_s / FeedbackTeacher.control_dt_s)
 
-    def replay(on_handle: bool, n: int) -> tuple[list[str], list[Command]]:
+    def replay(on_handle: bool, n: int, config: TeacherConfig = cfg) -> tuple[list[str], list[Command]]:
         """The same pulling state ``n`` times over: the handle stays where it is."""
-        t = FeedbackTeacher()
+        t = FeedbackTeacher(config)
         t.reset(state, perception, 0)
         modes, cmds = [], []
         for _ in range(n):
@@ -154,6 +157,9 @@ def test_a_stalled_pull_without_both_fingers_on_the_handle_lets_go_and_grasps_ag
     assert not any(c.gripper_close for c in cmds[k:]) and all(c.gripper_close for c in cmds[:k])
     modes, _ = replay(True, 4 * steps)
     assert set(modes) == {"pull"}
+    # Off by default (the committed checkpoint's DAgger ran without it): the stalled hook pulls on.
+    modes, _ = replay(False, 4 * steps, TeacherConfig())
+    assert set(modes) == {"pull"}
 
 
 def test_a_grasp_with_both_fingers_on_the_handle_pulls_to_the_end() -> None:
@@ -161,7 +167,7 @@ def test_a_grasp_with_both_fingers_on_the_handle_pulls_to_the_end() -> None:
     opens the drawer fully with a single grasp."""
     from openheart.evaluation import run_episode
 
-    t = _Recorder()
+    t = _Recorder(TeacherConfig(regrasp_on_stall=True))
     res = run_episode(_by_name("train", "train_13_drawer_handle"), t, "ideal", seed=3)
     assert res.success and res.open_fraction == 1.0 and res.regrasps == 0
     # One grasp: it lets go only once the drawer stops at its limit, and does not grasp again.
