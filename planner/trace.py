@@ -7,9 +7,13 @@ reads the same state, with the gripper command the actor sent, and says what it 
 episode the trace reports the teacher's mode histogram over the actor's states (``walk``,
 ``reach``, ``close``, ``pull``, ``release``), the closest and the final EE-to-handle distance
 (the median over the last 5 s), how often the actor's gripper is closed and agrees with the
-teacher's, and how often both fingers are on the handle. A student that parks in front of the
-handle shows ``reach`` to the end; one that reaches but does not close, ``close`` with a low
-agreement; one that closes in front of the bar, ``pull`` with the fingers off the handle.
+teacher's (overall and per mode), how often both fingers are on the handle, and, over the
+``pull`` steps, how often both are and the median gap between the finger pads. A student that
+parks in front of the handle shows ``reach`` to the end; one that reaches but does not close,
+``close`` with a low agreement; one that closes in front of the bar, ``pull`` with the fingers
+off the handle; one hooked beside the handle by one finger, ``pull`` with a finger gap but
+neither finger pair on it; one that does not let go when the teacher does, ``release`` with a
+low agreement (``--teacher feedback-regrasp``).
 """
 
 from __future__ import annotations
@@ -25,9 +29,10 @@ import numpy as np
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
-from planner.imitation import DaggerPlanner
+from planner.imitation import TEACHERS, DaggerPlanner
 from planner.policy import LearnedPlanner
 from planner.teacher import FeedbackTeacher, Privileged
+from robots import spec
 
 #: The final distance is the median over this many 50 Hz steps (5 s).
 FINAL_STEPS = 250
@@ -47,15 +52,18 @@ class Trace:
     closed_fraction: float
     gripper_agreement: float
     on_handle_fraction: float
+    agreement_by_mode: dict[str, float]
+    pull_on_handle_fraction: float | None
+    pull_finger_gap_m: float | None
 
 
 class TracingPlanner(DaggerPlanner):
     """The DAgger wrapper with the student always driving (beta 0), recording per step the
     teacher's mode, the EE-to-handle distance, both gripper commands and the finger contact."""
 
-    def __init__(self, student: LearnedPlanner) -> None:
-        super().__init__(student, beta=0.0, teacher="feedback")
-        self.rows: list[tuple[str, float, bool, bool, bool]] = []
+    def __init__(self, student: LearnedPlanner, teacher: str = "feedback") -> None:
+        super().__init__(student, beta=0.0, teacher=teacher)
+        self.rows: list[tuple[str, float, bool, bool, bool, float]] = []
         self._priv: Privileged | None = None
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
@@ -72,12 +80,16 @@ class TracingPlanner(DaggerPlanner):
         if self._priv is not None and isinstance(teacher, FeedbackTeacher):
             d = float(np.linalg.norm(teacher.ee_world(state) - self._priv.handle_centre))
             teacher_close = bool(self.labels[-1][9] > 0)
-            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle))
+            gap = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap))
         return cmd
 
 
-def trace(checkpoint: Path, objects: list[str], episodes: int, split: str = "train", seed: int = 0) -> list[Trace]:
-    """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object."""
+def trace(
+    checkpoint: Path, objects: list[str], episodes: int, split: str = "train", seed: int = 0, teacher: str = "feedback"
+) -> list[Trace]:
+    """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object, shadowed by
+    ``teacher`` (a feedback teacher of :data:`planner.imitation.TEACHERS`)."""
     from openheart.evaluation import episode_seed, run_episode
     from planner.articulated import list_objects
 
@@ -85,7 +97,9 @@ def trace(checkpoint: Path, objects: list[str], episodes: int, split: str = "tra
     missing = [n for n in objects if n not in catalogue]
     if missing:
         raise ConfigError(f"not in the {split} split: {', '.join(missing)}")
-    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint))
+    if not teacher.startswith("feedback") or teacher not in TEACHERS:
+        raise ConfigError(f"trace needs a feedback teacher, got {teacher!r}")
+    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint), teacher)
     out: list[Trace] = []
     for name in objects:
         i, obj = catalogue[name]
@@ -94,6 +108,10 @@ def trace(checkpoint: Path, objects: list[str], episodes: int, split: str = "tra
             res = run_episode(obj, planner, "ideal", s)
             rows = planner.rows
             dist = np.array([r[1] for r in rows])
+            by_mode: dict[str, list[bool]] = {}
+            for r in rows:
+                by_mode.setdefault(r[0], []).append(r[2] == r[3])
+            pulls = [r for r in rows if r[0] == "pull"]
             out.append(
                 Trace(
                     name,
@@ -106,6 +124,9 @@ def trace(checkpoint: Path, objects: list[str], episodes: int, split: str = "tra
                     round(float(np.mean([r[2] for r in rows])), 3),
                     round(float(np.mean([r[2] == r[3] for r in rows])), 3),
                     round(float(np.mean([r[4] for r in rows])), 3),
+                    {m: round(float(np.mean(v)), 3) for m, v in by_mode.items()},
+                    round(float(np.mean([r[4] for r in pulls])), 3) if pulls else None,
+                    round(float(np.median([r[5] for r in pulls])), 4) if pulls else None,
                 )
             )
     return out
@@ -118,8 +139,15 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--episodes", type=int, default=1)
     p.add_argument("--split", default="train")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--teacher",
+        choices=[t for t in TEACHERS if t.startswith("feedback")],
+        default="feedback",
+        help="the teacher that shadows the actor (the one its DAgger ran with)",
+    )
     a = p.parse_args(argv)
-    rows: list[dict[str, Any]] = [asdict(t) for t in trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed)]
+    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher)
+    rows: list[dict[str, Any]] = [asdict(t) for t in traces]
     for r in rows:
         print(json.dumps(r))
 

@@ -21,6 +21,20 @@ def test_a_traced_episode_accounts_for_every_step() -> None:
     assert FINAL_STEPS < 750
     for f in (t.closed_fraction, t.gripper_agreement, t.on_handle_fraction, t.open_fraction):
         assert 0.0 <= f <= 1.0
+    assert set(t.agreement_by_mode) == set(t.modes)
+    # The overall agreement is the per-mode agreements weighted by the steps in each mode.
+    weighted = sum(t.agreement_by_mode[m] * n for m, n in t.modes.items()) / 750
+    assert abs(weighted - t.gripper_agreement) < 5e-3
+    if "pull" in t.modes:
+        assert t.pull_on_handle_fraction is not None and 0.0 <= t.pull_on_handle_fraction <= 1.0
+        assert t.pull_finger_gap_m is not None and 0.0 <= t.pull_finger_gap_m < 0.1  # the gripper opens to 89 mm
+    else:
+        assert t.pull_on_handle_fraction is None and t.pull_finger_gap_m is None
+
+
+def test_the_shadowing_teacher_must_be_a_feedback_teacher() -> None:
+    with pytest.raises(ConfigError, match="feedback teacher"):
+        trace(CKPT, ["train_13_drawer_handle"], episodes=1, teacher="scripted")
 
 
 def test_unknown_objects_are_named_in_the_error() -> None:
