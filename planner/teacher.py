@@ -10,9 +10,9 @@ only through its estimates:
   fingers come to rest): pull, with an EE target ``pull_lead_m`` ahead of the handle along the handle's current opening direction (ground truth; the actor has ArtIEst's
   alpha_mix, the vector to the joint axis, for it), and back the base up once the arm has drawn in;
 * **closed but not holding** (a slip, or closed on nothing): open the gripper and back off;
-* **a stalled pull** (with ``regrasp_on_stall`` and privileged facts: the handle has barely moved for ``stall_s`` and not
-  both fingers are on it, say one finger hooked beside it): let go, back off to the pre-grasp
-  point until the fingers are open, and grasp again;
+* **a stalled pull** (only with ``regrasp_on_stall`` and privileged facts: the handle has
+  barely moved for ``stall_s`` and not both fingers are on it, say one finger hooked beside
+  it): let go, back off to the pre-grasp point until the fingers are open, and grasp again;
 * **far from the stand-off** (and the EE away from the handle): walk there, EE at its default;
 * otherwise **reach**: an EE target on the way to a point ``pre_grasp_m`` in front of the
   handle, closing in on the handle as the EE comes onto the handle's normal line (a funnel);
@@ -79,10 +79,10 @@ class TeacherConfig:
         the base (heading frame) [m]; back_up_mps: at this speed.
     regrasp_on_stall: let go of a stalled pull and grasp again (below); off by default, as the
         committed checkpoint's DAgger ran without it (docs/planner.md, "Stage 15").
-    stall_s, stall_mps: with privileged facts and ``regrasp_on_stall``, a pull that has gone on for ``stall_s`` while the
-        handle, its speed along the opening direction smoothed over ``stall_s``, moves slower
-        than ``stall_mps``, and not both fingers are on the handle, lets go and grasps again
-        [s], [m/s].
+    stall_s, stall_mps: with privileged facts and ``regrasp_on_stall``, a pull that has gone
+        on for ``stall_s`` while the handle, its speed along the opening direction smoothed
+        over ``stall_s``, moves slower than ``stall_mps``, and not both fingers are on the
+        handle, lets go and grasps again [s], [m/s].
     release_open_m: after letting go, the gripper stays open and the EE backs off until the
         fingers are this far apart [m] ...
     release_out_m: ... and the EE is this far out from the handle along its normal [m].
