@@ -12,7 +12,7 @@ teacher's (overall and per mode), how often both fingers are on the handle, and,
 parks in front of the handle shows ``reach`` to the end; one that reaches but does not close,
 ``close`` with a low agreement; one that closes in front of the bar, ``pull`` with the fingers
 off the handle; one hooked beside the handle by one finger, ``pull`` with a finger gap but
-neither finger pair on it; one that does not let go when the teacher does, ``release`` with a
+seldom both fingers on it; one that does not let go when the teacher does, ``release`` with a
 low agreement (``--teacher feedback-regrasp``).
 """
 
