@@ -13,7 +13,8 @@ parks in front of the handle shows ``reach`` to the end; one that reaches but do
 ``close`` with a low agreement; one that closes in front of the bar, ``pull`` with the fingers
 off the handle; one hooked beside the handle by one finger, ``pull`` with a finger gap but
 seldom both fingers on it; one that does not let go when the teacher does, ``release`` with a
-low agreement (``--teacher feedback-regrasp``).
+low agreement (``--teacher feedback-regrasp``). Each line names the episode's outcome class
+(:func:`classify`); ``--summary`` ends with their counts, overall and by handle type.
 """
 
 from __future__ import annotations
@@ -36,6 +37,10 @@ from robots import spec
 
 #: The final distance is the median over this many 50 Hz steps (5 s).
 FINAL_STEPS = 250
+#: A failed pull with both fingers on the handle on fewer of its steps than this is "hooked".
+HOOKED_ON_HANDLE = 0.1
+#: The outcome classes of :func:`classify`, in order.
+OUTCOMES = ("opened", "never_closed", "closed_no_pull", "hooked", "grasped_short")
 
 
 @dataclass
@@ -132,6 +137,34 @@ def trace(
     return out
 
 
+def classify(t: Trace) -> str:
+    """The episode's outcome, one of :data:`OUTCOMES`: ``opened`` (a success); ``never_closed``
+    (the teacher never saw a closed gripper at the handle); ``closed_no_pull`` (closed, never
+    holding); ``hooked`` (pulled, with both fingers on the handle on fewer than
+    :data:`HOOKED_ON_HANDLE` of the pull steps: one finger beside the grip); ``grasped_short``
+    (pulled with a grasp, and the part stopped short of the success line)."""
+    if t.success:
+        return "opened"
+    if not t.modes.get("pull"):
+        return "closed_no_pull" if t.modes.get("close") else "never_closed"
+    if t.pull_on_handle_fraction is not None and t.pull_on_handle_fraction < HOOKED_ON_HANDLE:
+        return "hooked"
+    return "grasped_short"
+
+
+def summarise(traces: list[Trace]) -> dict[str, Any]:
+    """Episodes per outcome class, overall and by handle type (the last token of a catalogue
+    object's name, e.g. ``knob``)."""
+    total = {k: 0 for k in OUTCOMES}
+    by_handle: dict[str, dict[str, int]] = {}
+    for t in traces:
+        k = classify(t)
+        total[k] += 1
+        counts = by_handle.setdefault(t.object.rsplit("_", 1)[-1], {c: 0 for c in OUTCOMES})
+        counts[k] += 1
+    return {"episodes": len(traces), "outcomes": total, "by_handle": by_handle}
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("checkpoint", type=Path)
@@ -145,11 +178,13 @@ def main(argv: list[str] | None = None) -> None:
         default="feedback",
         help="the teacher that shadows the actor (the one its DAgger ran with)",
     )
+    p.add_argument("--summary", action="store_true", help="end with a line of episodes per outcome class")
     a = p.parse_args(argv)
     traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher)
-    rows: list[dict[str, Any]] = [asdict(t) for t in traces]
-    for r in rows:
-        print(json.dumps(r))
+    for t in traces:
+        print(json.dumps({**asdict(t), "outcome": classify(t)}))
+    if a.summary:
+        print(json.dumps({"summary": summarise(traces)}))
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from openheart.errors import ConfigError
-from planner.trace import FINAL_STEPS, main, trace
+from planner.trace import FINAL_STEPS, OUTCOMES, Trace, classify, main, summarise, trace
 
 CKPT = Path(__file__).resolve().parents[2] / "planner" / "checkpoints" / "planner.pt"
 
@@ -43,6 +43,27 @@ def test_unknown_objects_are_named_in_the_error() -> None:
 
 
 def test_cli_prints_one_json_line_per_episode(capsys: pytest.CaptureFixture[str]) -> None:
-    main([str(CKPT), "--objects", "train_13_drawer_handle", "--episodes", "1"])
+    import json
+
+    main([str(CKPT), "--objects", "train_13_drawer_handle", "--episodes", "1", "--summary"])
     lines = capsys.readouterr().out.strip().splitlines()
-    assert len(lines) == 1 and '"object": "train_13_drawer_handle"' in lines[0]
+    assert len(lines) == 2 and '"object": "train_13_drawer_handle"' in lines[0]
+    row, summary = json.loads(lines[0]), json.loads(lines[1])["summary"]
+    assert row["outcome"] in OUTCOMES
+    assert summary["episodes"] == 1 and summary["outcomes"][row["outcome"]] == 1
+    assert summary["by_handle"]["handle"][row["outcome"]] == 1
+
+
+def _trace(name: str, success: bool, modes: dict[str, int], pull_on: float | None) -> Trace:
+    return Trace(name, 0, success, 0.5 if success else 0.1, modes, 0.01, 0.02, 0.5, 0.9, 0.1, {}, pull_on, None)
+
+
+def test_outcome_classes() -> None:
+    assert classify(_trace("a_bar", True, {"walk": 1, "pull": 9}, 0.0)) == "opened"
+    assert classify(_trace("a_bar", False, {"walk": 5, "reach": 5}, None)) == "never_closed"
+    assert classify(_trace("a_bar", False, {"reach": 5, "close": 5}, None)) == "closed_no_pull"
+    assert classify(_trace("a_knob", False, {"close": 1, "pull": 9}, 0.05)) == "hooked"
+    assert classify(_trace("a_knob", False, {"close": 1, "pull": 9}, 0.5)) == "grasped_short"
+    s = summarise([_trace("x_knob", False, {"pull": 9}, 0.5), _trace("y_knob", True, {"pull": 9}, 0.5)])
+    assert s["episodes"] == 2 and s["outcomes"]["grasped_short"] == 1 and s["outcomes"]["opened"] == 1
+    assert s["by_handle"] == {"knob": {**dict.fromkeys(OUTCOMES, 0), "opened": 1, "grasped_short": 1}}
