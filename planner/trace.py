@@ -8,7 +8,9 @@ episode the trace reports the teacher's mode histogram over the actor's states (
 ``reach``, ``close``, ``pull``, ``release``), the closest and the final EE-to-handle distance
 (the median over the last 5 s), how often the actor's gripper is closed and agrees with the
 teacher's (overall and per mode), how often both fingers are on the handle, and, over the
-``pull`` steps, how often both are and the median gap between the finger pads. A student that
+``pull`` steps, how often both are, the median gap between the finger pads, how many separate
+pulls there were, and the median EE lead the actor commands (its EE target less the measured
+EE; the teacher's is ``pull_lead_m``, 6 cm) with its cosine to the true opening direction. A student that
 parks in front of the handle shows ``reach`` to the end; one that reaches but does not close,
 ``close`` with a low agreement; one that closes in front of the bar, ``pull`` with the fingers
 off the handle; one hooked beside the handle by one finger, ``pull`` with a finger gap but
@@ -31,7 +33,9 @@ import numpy as np
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from planner.imitation import TEACHERS, DaggerPlanner
+from planner.observations import heading_rotation
 from planner.policy import LearnedPlanner
+from planner.rotations import yaw_of_quat
 from planner.teacher import FeedbackTeacher, Privileged
 from robots import spec
 
@@ -60,6 +64,9 @@ class Trace:
     agreement_by_mode: dict[str, float]
     pull_on_handle_fraction: float | None
     pull_finger_gap_m: float | None
+    pull_segments: int = 0
+    pull_lead_m: float | None = None
+    pull_alignment: float | None = None
 
 
 class TracingPlanner(DaggerPlanner):
@@ -68,7 +75,10 @@ class TracingPlanner(DaggerPlanner):
 
     def __init__(self, student: LearnedPlanner, teacher: str = "feedback") -> None:
         super().__init__(student, beta=0.0, teacher=teacher)
-        self.rows: list[tuple[str, float, bool, bool, bool, float]] = []
+        #: Per step: teacher mode, EE-to-handle distance, both gripper commands, both fingers on
+        #: the handle, finger gap, and the actor's EE lead (its EE target less the measured EE)
+        #: and that lead's cosine with the true opening direction.
+        self.rows: list[tuple[str, float, bool, bool, bool, float, float, float]] = []
         self._priv: Privileged | None = None
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
@@ -83,10 +93,15 @@ class TracingPlanner(DaggerPlanner):
         cmd = super().act(state, perception)
         teacher = self.expert
         if self._priv is not None and isinstance(teacher, FeedbackTeacher):
-            d = float(np.linalg.norm(teacher.ee_world(state) - self._priv.handle_centre))
+            ee = teacher.ee_world(state)
+            d = float(np.linalg.norm(ee - self._priv.handle_centre))
             teacher_close = bool(self.labels[-1][9] > 0)
             gap = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
-            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap))
+            r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))
+            lead = np.asarray(state.base_pos_world) + r_wh @ np.asarray(cmd.ee_pos_m) - ee
+            n = float(np.linalg.norm(lead))
+            cos = float(lead @ self._priv.opening_dir) / n if n > 1e-9 else 0.0
+            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap, n, cos))
         return cmd
 
 
@@ -132,6 +147,9 @@ def trace(
                     {m: round(float(np.mean(v)), 3) for m, v in by_mode.items()},
                     round(float(np.mean([r[4] for r in pulls])), 3) if pulls else None,
                     round(float(np.median([r[5] for r in pulls])), 4) if pulls else None,
+                    sum(1 for k, r in enumerate(rows) if r[0] == "pull" and (k == 0 or rows[k - 1][0] != "pull")),
+                    round(float(np.median([r[6] for r in pulls])), 4) if pulls else None,
+                    round(float(np.median([r[7] for r in pulls])), 3) if pulls else None,
                 )
             )
     return out

@@ -28,8 +28,12 @@ def test_a_traced_episode_accounts_for_every_step() -> None:
     if "pull" in t.modes:
         assert t.pull_on_handle_fraction is not None and 0.0 <= t.pull_on_handle_fraction <= 1.0
         assert t.pull_finger_gap_m is not None and 0.0 <= t.pull_finger_gap_m < 0.1  # the gripper opens to 89 mm
+        assert 1 <= t.pull_segments <= t.modes["pull"]
+        assert t.pull_lead_m is not None and 0.0 <= t.pull_lead_m < 0.5
+        assert t.pull_alignment is not None and -1.0 <= t.pull_alignment <= 1.0
     else:
         assert t.pull_on_handle_fraction is None and t.pull_finger_gap_m is None
+        assert t.pull_segments == 0 and t.pull_lead_m is None and t.pull_alignment is None
 
 
 def test_the_shadowing_teacher_must_be_a_feedback_teacher() -> None:
