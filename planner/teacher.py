@@ -233,29 +233,14 @@ class FeedbackTeacher:
         close = False
         ee_goal = ee
         quat_w = grasp_rot
-        if priv is not None:
-            # How fast the handle moves along its opening direction, smoothed over stall_s.
-            v = 0.0 if self._prev_hc is None else float((hc - self._prev_hc) @ pull_dir) / self.control_dt_s
-            self._prev_hc = hc.copy()
-            a = min(1.0, self.control_dt_s / cfg.stall_s)
-            self._speed = (1.0 - a) * self._speed + a * v
-            # A pull that has stalled without both fingers on the handle (on nothing, or one
-            # finger hooked beside it) is no grasp: let go and grasp again.
-            self._pull_steps = self._pull_steps + 1 if self.mode == "pull" else 0
-            if (
-                cfg.regrasp_on_stall
-                and self._pull_steps * self.control_dt_s > cfg.stall_s
-                and self._speed < cfg.stall_mps
-                and not priv.on_handle
-            ):
-                self._releasing = True
-        if self._releasing:
-            out = float((ee - hc) @ normal)
-            self._releasing = finger < cfg.release_open_m or out < cfg.release_out_m
-        if self._releasing:
+        if cfg.regrasp_on_stall and priv is not None and self._stalled(priv, hc, pull_dir):
+            self._releasing = True
+        if self._releasing:  # until the fingers are open and the EE is out from the handle
+            self._releasing = finger < cfg.release_open_m or float((ee - hc) @ normal) < cfg.release_out_m
+        if self._releasing or (self._prev_close and to_handle >= cfg.hold_m):
             self.mode = "release"
             ee_goal = _toward(ee, hc + cfg.pre_grasp_m * normal, cfg.lead_m)
-        elif self._prev_close and to_handle < cfg.hold_m:
+        elif self._prev_close:
             on = priv.on_handle if priv is not None else False
             holding = self.mode == "pull" or on or finger_speed < cfg.settle_mps
             close = True
@@ -267,9 +252,6 @@ class FeedbackTeacher:
             else:
                 self.mode = "close"
                 ee_goal = _toward(ee, hc - cfg.depth_m * normal, cfg.lead_m, cfg.correction_m)
-        elif self._prev_close:
-            self.mode = "release"
-            ee_goal = _toward(ee, hc + cfg.pre_grasp_m * normal, cfg.lead_m)
         else:
             goal_xy = (hc + cfg.standoff_m * normal)[:2]
             err_h = r_wh.T @ np.array([goal_xy[0] - base[0], goal_xy[1] - base[1], 0.0])
@@ -307,6 +289,18 @@ class FeedbackTeacher:
         ee_h = r_wh.T @ (ee_goal - base)
         quat_h = Rotation.from_matrix(r_wh.T @ quat_w).as_quat()
         return self._out(Command(ee_h, quat_h, base_vel, close), state)
+
+    def _stalled(self, priv: Privileged, hc: np.ndarray, pull_dir: np.ndarray) -> bool:
+        """Whether a pull has gone on for ``stall_s`` with the handle, its speed along the
+        opening direction smoothed over ``stall_s``, slower than ``stall_mps`` and not both
+        fingers on it (on nothing, or one finger hooked beside the grip): no grasp."""
+        cfg = self.config
+        v = 0.0 if self._prev_hc is None else float((hc - self._prev_hc) @ pull_dir) / self.control_dt_s
+        self._prev_hc = hc.copy()
+        a = min(1.0, self.control_dt_s / cfg.stall_s)
+        self._speed = (1.0 - a) * self._speed + a * v
+        self._pull_steps = self._pull_steps + 1 if self.mode == "pull" else 0
+        return self._pull_steps * self.control_dt_s > cfg.stall_s and self._speed < cfg.stall_mps and not priv.on_handle
 
     def _out(self, c: Command, state: RobotState) -> Command:
         return Command(c.ee_pos_m, c.ee_quat_xyzw, c.base_vel, c.gripper_close, seq=self._seq, stamp_s=state.stamp_s)

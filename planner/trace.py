@@ -26,7 +26,7 @@ import json
 from collections import Counter
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -43,6 +43,8 @@ from robots import spec
 FINAL_STEPS = 250
 #: A failed pull with both fingers on the handle on fewer of its steps than this is "hooked".
 HOOKED_ON_HANDLE = 0.1
+#: The teachers that can shadow an actor (they read the privileged facts a trace reports).
+FEEDBACK_TEACHERS = tuple(t for t in TEACHERS if t.startswith("feedback"))
 #: The outcome classes of :func:`classify`, in order.
 OUTCOMES = ("opened", "never_closed", "closed_no_pull", "hooked", "grasped_short")
 
@@ -69,16 +71,26 @@ class Trace:
     pull_alignment: float | None = None
 
 
+class Step(NamedTuple):
+    """One traced step."""
+
+    mode: str  # the teacher's
+    ee_to_handle_m: float
+    close: bool  # the actor's gripper command
+    teacher_close: bool
+    on_handle: bool  # both fingers
+    finger_gap_m: float
+    lead_m: float  # the actor's EE target less the measured EE
+    lead_alignment: float  # that lead's cosine with the true opening direction
+
+
 class TracingPlanner(DaggerPlanner):
     """The DAgger wrapper with the student always driving (beta 0), recording per step the
     teacher's mode, the EE-to-handle distance, both gripper commands and the finger contact."""
 
     def __init__(self, student: LearnedPlanner, teacher: str = "feedback") -> None:
         super().__init__(student, beta=0.0, teacher=teacher)
-        #: Per step: teacher mode, EE-to-handle distance, both gripper commands, both fingers on
-        #: the handle, finger gap, and the actor's EE lead (its EE target less the measured EE)
-        #: and that lead's cosine with the true opening direction.
-        self.rows: list[tuple[str, float, bool, bool, bool, float, float, float]] = []
+        self.rows: list[Step] = []
         self._priv: Privileged | None = None
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
@@ -101,7 +113,7 @@ class TracingPlanner(DaggerPlanner):
             lead = np.asarray(state.base_pos_world) + r_wh @ np.asarray(cmd.ee_pos_m) - ee
             n = float(np.linalg.norm(lead))
             cos = float(lead @ self._priv.opening_dir) / n if n > 1e-9 else 0.0
-            self.rows.append((teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap, n, cos))
+            self.rows.append(Step(teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap, n, cos))
         return cmd
 
 
@@ -117,7 +129,7 @@ def trace(
     missing = [n for n in objects if n not in catalogue]
     if missing:
         raise ConfigError(f"not in the {split} split: {', '.join(missing)}")
-    if not teacher.startswith("feedback") or teacher not in TEACHERS:
+    if teacher not in FEEDBACK_TEACHERS:
         raise ConfigError(f"trace needs a feedback teacher, got {teacher!r}")
     planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint), teacher)
     out: list[Trace] = []
@@ -127,29 +139,29 @@ def trace(
             s = episode_seed(seed, i, e)
             res = run_episode(obj, planner, "ideal", s)
             rows = planner.rows
-            dist = np.array([r[1] for r in rows])
+            dist = np.array([r.ee_to_handle_m for r in rows])
             by_mode: dict[str, list[bool]] = {}
             for r in rows:
-                by_mode.setdefault(r[0], []).append(r[2] == r[3])
-            pulls = [r for r in rows if r[0] == "pull"]
+                by_mode.setdefault(r.mode, []).append(r.close == r.teacher_close)
+            pulls = [r for r in rows if r.mode == "pull"]
             out.append(
                 Trace(
                     name,
                     s,
                     bool(res.success),
                     round(float(res.open_fraction), 3),
-                    dict(Counter(r[0] for r in rows)),
+                    dict(Counter(r.mode for r in rows)),
                     round(float(dist.min()), 4),
                     round(float(np.median(dist[-FINAL_STEPS:])), 4),
-                    round(float(np.mean([r[2] for r in rows])), 3),
-                    round(float(np.mean([r[2] == r[3] for r in rows])), 3),
-                    round(float(np.mean([r[4] for r in rows])), 3),
+                    round(float(np.mean([r.close for r in rows])), 3),
+                    round(float(np.mean([r.close == r.teacher_close for r in rows])), 3),
+                    round(float(np.mean([r.on_handle for r in rows])), 3),
                     {m: round(float(np.mean(v)), 3) for m, v in by_mode.items()},
-                    round(float(np.mean([r[4] for r in pulls])), 3) if pulls else None,
-                    round(float(np.median([r[5] for r in pulls])), 4) if pulls else None,
-                    sum(1 for k, r in enumerate(rows) if r[0] == "pull" and (k == 0 or rows[k - 1][0] != "pull")),
-                    round(float(np.median([r[6] for r in pulls])), 4) if pulls else None,
-                    round(float(np.median([r[7] for r in pulls])), 3) if pulls else None,
+                    round(float(np.mean([r.on_handle for r in pulls])), 3) if pulls else None,
+                    round(float(np.median([r.finger_gap_m for r in pulls])), 4) if pulls else None,
+                    sum(1 for k, r in enumerate(rows) if r.mode == "pull" and (k == 0 or rows[k - 1].mode != "pull")),
+                    round(float(np.median([r.lead_m for r in pulls])), 4) if pulls else None,
+                    round(float(np.median([r.lead_alignment for r in pulls])), 3) if pulls else None,
                 )
             )
     return out
@@ -192,7 +204,7 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--teacher",
-        choices=[t for t in TEACHERS if t.startswith("feedback")],
+        choices=FEEDBACK_TEACHERS,
         default="feedback",
         help="the teacher that shadows the actor (the one its DAgger ran with)",
     )
