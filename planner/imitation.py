@@ -104,6 +104,10 @@ class DaggerPlanner:
         #: Fitting weight of the labels the feedback teacher gives while reaching for and
         #: closing on the handle: the few steps that need centimetre precision.
         self.grasp_weight = 1.0
+        #: Fitting weight of its pull labels: the lead along the opening direction is a few
+        #: centimetres on top of the EE position, and at weight 1 the fit keeps about half of it
+        #: (docs/planner.md, "Stage 16").
+        self.pull_weight = 1.0
         self.clipped = 0
 
     @property
@@ -131,8 +135,10 @@ class DaggerPlanner:
                 self.expert.follow_sent(perception, action_to_command(self.student.features.prev_action).ee_pos_m)
             expert_cmd = self.expert.act(state, perception)
         label, clipped = command_to_action(expert_cmd)
-        grasping = isinstance(self.expert, FeedbackTeacher) and self.expert.mode in ("reach", "close")
-        self.weights.append(self.grasp_weight if grasping else 1.0)
+        mode = self.expert.mode if isinstance(self.expert, FeedbackTeacher) else None
+        self.weights.append(
+            self.grasp_weight if mode in ("reach", "close") else self.pull_weight if mode == "pull" else 1.0
+        )
         own = self.student.decide(obs)
         self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
@@ -245,12 +251,18 @@ _w: dict[str, Any] = {}
 
 
 def _init(
-    checkpoint: str, beta: float, split: str, teacher: str, grasp_weight: float, extra: tuple[str, ...] = ()
+    checkpoint: str,
+    beta: float,
+    split: str,
+    teacher: str,
+    grasp_weight: float,
+    extra: tuple[str, ...] = (),
+    pull_weight: float = 1.0,
 ) -> None:
     torch.set_num_threads(1)
     student = LearnedPlanner.from_checkpoint(checkpoint)
     planner = DaggerPlanner(student, beta, teacher)
-    planner.grasp_weight = grasp_weight
+    planner.grasp_weight, planner.pull_weight = grasp_weight, pull_weight
     _w.update(planner=planner, objs=load_objects(split, extra))
 
 
@@ -284,6 +296,7 @@ def collect(
     teacher: str = "scripted",
     grasp_weight: float = 1.0,
     extra: tuple[str, ...] = (),
+    pull_weight: float = 1.0,
 ) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
     whose annotation files ``extra`` names."""
@@ -296,7 +309,7 @@ def collect(
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
     with mp.get_context("spawn").Pool(
-        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra)
+        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight)
     ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
@@ -409,6 +422,7 @@ def run(
     max_wall_s: float | None = None,
     save_data: bool = False,
     fresh_objects: int = 0,
+    pull_weight: float = 1.0,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -438,6 +452,7 @@ def run(
         "lr": lr,
         "batch": batch,
         "grasp_weight": grasp_weight,
+        "pull_weight": pull_weight,
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
         "max_wall_s": max_wall_s,
@@ -456,7 +471,7 @@ def run(
             folder = out_dir / f"round_{k + 1}" / "objects"
             extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
         fresh_names = {Path(q).stem for q in extra}
-        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra)
+        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         pool_w += [d.weights for d in data]
@@ -529,6 +544,12 @@ def main(argv: list[str] | None = None) -> None:
         default=1.0,
         help="fitting weight of the feedback teacher's reach and close labels (the steps that need precision)",
     )
+    p.add_argument(
+        "--pull-weight",
+        type=float,
+        default=1.0,
+        help="fitting weight of the feedback teacher's pull labels (their lead is a few cm on top of the EE)",
+    )
     p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
     p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
     p.add_argument(
@@ -571,6 +592,7 @@ def main(argv: list[str] | None = None) -> None:
         a.max_wall_s,
         a.save_data,
         a.fresh_objects,
+        a.pull_weight,
     )
 
 

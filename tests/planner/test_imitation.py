@@ -183,11 +183,13 @@ def test_dagger_workers_run_episodes_on_fresh_objects(tmp_path):
     from planner.policy import DEFAULT_CHECKPOINT
 
     paths = imitation.draw_fresh_objects(1, 3, tmp_path)
-    imitation._init(str(DEFAULT_CHECKPOINT), 1.0, "train", "feedback", 5.0, (str(paths[0]),))
+    imitation._init(str(DEFAULT_CHECKPOINT), 1.0, "train", "feedback", 5.0, (str(paths[0]),), pull_weight=3.0)
     objs = imitation._w["objs"]
     assert objs[-1].name == paths[0].stem
     d = imitation._episode((len(objs) - 1, 11, "ideal"))
     assert d.object == paths[0].stem and d.expert_drives
     assert d.inputs.shape[0] == d.labels.shape[0] == 750
-    # The feedback teacher grasps on every fresh object, so some labels carry the grasp weight.
-    assert set(np.unique(d.weights)) <= {1.0, 5.0} and (d.weights == 5.0).any()
+    # The feedback teacher grasps and pulls on every fresh object, so some labels carry the
+    # grasp weight and some the pull weight; a pull label keeps the gripper closed.
+    assert set(np.unique(d.weights)) == {1.0, 3.0, 5.0}
+    assert np.all(d.labels[d.weights == 3.0, 9] == 1.0)
