@@ -9,7 +9,17 @@ held-out loss and its wall-clock, one JSON line per setting:
 
 A setting is ``EPOCHS:LR``, optionally followed by ``:cos`` (cosine annealing to zero) and
 ``:bBATCH`` (its own mini-batch size instead of ``--batch``) and ``:wWARMUP`` (a linear warm-up
-over that fraction of the steps), e.g. ``10:1e-2:cos:b256:w0.05``.
+over that fraction of the steps) and ``:pWEIGHT`` (the fitting weight of the pull samples,
+:func:`pull_mask`), e.g. ``10:1e-2:cos:b256:w0.05`` or ``20:5e-3:cos:b512:p5``.
+
+With ``--eval-round K`` each row also reports how the fitted actor pulls on round K's samples
+(:func:`pull_metrics`; hold K out of ``--rounds`` for a held-out figure): the median lead of the
+label's EE target ahead of the measured EE, the median lead of the fitted target projected on
+the label's direction, their distance, and the gripper agreement. Stage 16 (docs/planner.md)
+measured with it that a weight-1 fit keeps half of the pull lead:
+
+``python -m planner.fit_study runs/dagger_bank_fresh --init runs/stage6_bank/planner.pt --rounds 1 2 3 4 5 6 7
+8 9 10 11 --eval-round 12 --batch 512 --settings 20:5e-3:cos 20:5e-3:cos:p5``
 """
 
 from __future__ import annotations
@@ -23,9 +33,16 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
 from planner.imitation import fit_actor
+from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer
+from planner.observations import EE_POS_SCALE_M
 from planner.policy import LearnedPlanner
+
+#: The measured EE position (heading frame) inside the actor's input, which starts with the
+#: normalised proprioception.
+EE_POS_IN_ACTOR_IN = slice(EE_POSE_IN_PROPRIO.start, EE_POSE_IN_PROPRIO.start + 3)
 
 
 @dataclass(frozen=True)
@@ -35,6 +52,7 @@ class FitSetting:
     cosine: bool
     batch: int | None = None  # None: the study's --batch
     warmup: float = 0.0
+    pull_weight: float | None = None  # None: the weights as saved
 
     @classmethod
     def parse(cls, text: str) -> FitSetting:
@@ -42,7 +60,7 @@ class FitSetting:
         try:
             if len(parts) < 2:
                 raise ValueError(text)
-            cosine, batch, warmup = False, None, None
+            cosine, batch, warmup, pull = False, None, None, None
             for extra in parts[2:]:
                 if extra == "cos" and not cosine:
                     cosine = True
@@ -50,15 +68,21 @@ class FitSetting:
                     batch = int(extra[1:])
                 elif extra.startswith("w") and warmup is None:
                     warmup = float(extra[1:])
+                elif extra.startswith("p") and pull is None:
+                    pull = float(extra[1:])
                 else:
                     raise ValueError(text)
-            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0)
+            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull)
         except ValueError as e:
             raise ConfigError(
-                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP], e.g. 20:1e-2:cos or 10:1e-2:cos:b256:w0.05"
+                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT], "
+                "e.g. 20:1e-2:cos or 10:1e-2:cos:b256:w0.05"
             ) from e
-        if s.epochs < 1 or not s.lr > 0 or (s.batch is not None and s.batch < 1) or not 0 <= s.warmup < 1:
-            raise ConfigError(f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1 and warmup in [0, 1)")
+        bad_pull = s.pull_weight is not None and not s.pull_weight > 0
+        if s.epochs < 1 or not s.lr > 0 or (s.batch is not None and s.batch < 1) or not 0 <= s.warmup < 1 or bad_pull:
+            raise ConfigError(
+                f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1, warmup in [0, 1) and pull weight > 0"
+            )
         return s
 
 
@@ -74,26 +98,79 @@ def load_pool(run_dir: Path, rounds: list[int]) -> tuple[torch.Tensor, torch.Ten
     return cat["inputs"], cat["labels"], cat["weights"]
 
 
+def pull_mask(labels: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+    """The feedback teacher's pull samples in a run made with the default ``--pull-weight 1``:
+    the label closes the gripper and the sample carries weight 1 (its close labels carry the
+    grasp weight; walk and release labels open the gripper)."""
+    return (labels[:, 9] > 0) & (weights == 1.0)
+
+
+def pull_metrics(
+    actor: torch.nn.Module,
+    normalizer: EmpiricalNormalizer,
+    inputs: torch.Tensor,
+    labels: torch.Tensor,
+    weights: torch.Tensor,
+    min_lead_m: float = 0.04,
+) -> dict[str, float]:
+    """How ``actor`` pulls on the pull samples (:func:`pull_mask`) whose label leads the measured
+    EE by more than ``min_lead_m`` (the pull proper, not its first steps): median label lead,
+    median fitted lead along the label's direction, median distance between the two EE targets
+    [m], gripper agreement, and the samples' MSE; all in the heading frame."""
+    sd = torch.sqrt(normalizer.var + normalizer.eps)[EE_POS_IN_ACTOR_IN]
+    ee = inputs[:, EE_POS_IN_ACTOR_IN] * sd + normalizer.mean[EE_POS_IN_ACTOR_IN]
+    with torch.no_grad():
+        pred = actor(inputs)
+    base, scale = torch.tensor(DEFAULT_EE_POS_M), torch.from_numpy(EE_POS_SCALE_M).float()
+    target = base + labels[:, 0:3].clamp(-1, 1) * scale
+    fitted = base + pred[:, 0:3].clamp(-1, 1) * scale
+    lead = target - ee
+    m = pull_mask(labels, weights) & (lead.norm(dim=1) > min_lead_m)
+    if not bool(m.any()):
+        raise ConfigError("the evaluation round has no pull samples (a feedback-teacher run with --pull-weight 1?)")
+    u = lead[m] / lead[m].norm(dim=1, keepdim=True)
+    return {
+        "pull_samples": int(m.sum()),
+        "pull_lead_label_m": float(lead[m].norm(dim=1).median()),
+        "pull_lead_fit_m": float(((fitted[m] - ee[m]) * u).sum(1).median()),
+        "pull_target_err_m": float((fitted[m] - target[m]).norm(dim=1).median()),
+        "pull_gripper_agreement": float((pred[m, 9] > 0).float().mean()),
+        "pull_mse": float(((pred[m] - labels[m]) ** 2).mean()),
+    }
+
+
 def study(
-    init: Path, run_dir: Path, rounds: list[int], settings: list[FitSetting], batch: int = 1024, seed: int = 0
+    init: Path,
+    run_dir: Path,
+    rounds: list[int],
+    settings: list[FitSetting],
+    batch: int = 1024,
+    seed: int = 0,
+    eval_round: int | None = None,
 ) -> list[dict[str, object]]:
     x, y, w = load_pool(run_dir, rounds)
+    held = None if eval_round is None else load_pool(run_dir, [eval_round])
     out: list[dict[str, object]] = []
     for s in settings:
         torch.manual_seed(seed)
-        actor = LearnedPlanner.from_checkpoint(init).model.actor
+        model = LearnedPlanner.from_checkpoint(init).model
+        actor = model.actor
         t0 = time.time()
         b = batch if s.batch is None else s.batch
-        fit = fit_actor(actor, x, y, s.epochs, s.lr, seed, b, w, cosine=s.cosine, warmup=s.warmup)
+        ws = w if s.pull_weight is None else torch.where(pull_mask(y, w), torch.tensor(s.pull_weight), w)
+        fit = fit_actor(actor, x, y, s.epochs, s.lr, seed, b, ws, cosine=s.cosine, warmup=s.warmup)
         row: dict[str, object] = {
             "epochs": s.epochs,
             "lr": s.lr,
             "cosine": s.cosine,
             "warmup": s.warmup,
             "batch": b,
+            "pull_weight": s.pull_weight,
             "samples": len(x),
             **fit,
         }
+        if held is not None:
+            row |= {"eval_round": eval_round, **pull_metrics(actor, model.normalizer, *held)}
         row["wall_s"] = round(time.time() - t0, 1)
         print(json.dumps(row), flush=True)
         out.append(row)
@@ -105,11 +182,14 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("run_dir", type=Path, help="a planner.imitation run made with --save-data")
     p.add_argument("--init", type=Path, default=Path("planner/checkpoints/stage6/planner.pt"))
     p.add_argument("--rounds", type=int, nargs="+", required=True)
-    p.add_argument("--settings", nargs="+", required=True, help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP]")
+    p.add_argument("--settings", nargs="+", required=True, help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT]")
     p.add_argument("--batch", type=int, default=1024, help="mini-batch size of settings without :bBATCH")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--eval-round", type=int, default=None, help="report the fitted actor's pull on this round's samples"
+    )
     a = p.parse_args(argv)
-    study(a.init, a.run_dir, a.rounds, [FitSetting.parse(s) for s in a.settings], a.batch, a.seed)
+    study(a.init, a.run_dir, a.rounds, [FitSetting.parse(s) for s in a.settings], a.batch, a.seed, a.eval_round)
 
 
 if __name__ == "__main__":

@@ -7,9 +7,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
+from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
-from planner.fit_study import FitSetting, main
+from planner.fit_study import FitSetting, main, pull_mask, pull_metrics
+from planner.networks import EmpiricalNormalizer
 from planner.policy import LearnedPlanner
 
 STAGE6 = Path(__file__).resolve().parents[2] / "planner" / "checkpoints" / "stage6" / "planner.pt"
@@ -21,7 +24,9 @@ def test_fit_setting_parse() -> None:
     assert FitSetting.parse("10:1e-2:cos:b256") == FitSetting(10, 1e-2, True, 256)
     assert FitSetting.parse("10:1e-2:b512") == FitSetting(10, 1e-2, False, 512)
     assert FitSetting.parse("10:1e-2:cos:w0.05") == FitSetting(10, 1e-2, True, None, 0.05)
-    for bad in ("20", "20:x", "20:1e-3:lin", "0:1e-3", "5:0", "5:1e-3:b0", "5:1e-3:bx", "5:1e-3:cos:cos", "5:1e-3:w1"):
+    assert FitSetting.parse("20:5e-3:cos:b512:p5") == FitSetting(20, 5e-3, True, 512, 0.0, 5.0)
+    for bad in ("20", "20:x", "20:1e-3:lin", "0:1e-3", "5:0", "5:1e-3:b0", "5:1e-3:bx", "5:1e-3:cos:cos", "5:1e-3:w1",
+                "5:1e-3:p0", "5:1e-3:p2:p3"):  # fmt: skip
         with pytest.raises(ConfigError):
             FitSetting.parse(bad)
 
@@ -37,11 +42,15 @@ def test_settings_are_fitted_to_the_saved_pool(tmp_path: Path, capsys: pytest.Ca
         y = np.tanh(x @ m).astype(np.float32)
         np.savez(tmp_path / f"round_{k}" / "data.npz", inputs=x, labels=y, weights=np.ones(600, np.float32))
     main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "2", "--settings", "1:1e-3", "30:3e-3:cos",
-          "30:3e-3:cos:b128", "--batch", "256"])  # fmt: skip
+          "30:3e-3:cos:b128", "1:1e-3:p3", "--batch", "256", "--eval-round", "2"])  # fmt: skip
     rows = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
-    assert [r["samples"] for r in rows] == [1200, 1200, 1200]
-    assert [r["batch"] for r in rows] == [256, 256, 128]
-    assert [r["fit_steps"] for r in rows[1:]] == [30 * -(-1140 // 256), 30 * -(-1140 // 128)]  # 1140 = 95 % of 1200
+    assert [r["samples"] for r in rows] == [1200, 1200, 1200, 1200]
+    assert [r["batch"] for r in rows] == [256, 256, 128, 256]
+    assert [r["pull_weight"] for r in rows] == [None, None, None, 3.0]
+    assert all(r["eval_round"] == 2 and r["pull_samples"] > 0 for r in rows)
+    # Reweighting the pull samples changes the fit (the same seed and setting otherwise).
+    assert rows[3]["loss_train"] != rows[0]["loss_train"]
+    assert [r["fit_steps"] for r in rows[1:3]] == [30 * -(-1140 // 256), 30 * -(-1140 // 128)]  # 1140 = 95 % of 1200
     assert rows[1]["cosine"] and rows[1]["lr_end"] == pytest.approx(0.0, abs=1e-12)
     assert rows[1]["loss_val"] < rows[0]["loss_val"]  # thirty annealed epochs beat one
 
@@ -49,3 +58,42 @@ def test_settings_are_fitted_to_the_saved_pool(tmp_path: Path, capsys: pytest.Ca
 def test_a_run_without_saved_samples_is_refused(tmp_path: Path) -> None:
     with pytest.raises(ConfigError, match="--save-data"):
         main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3"])
+
+
+class _Fixed(torch.nn.Module):
+    """An "actor" that answers the given rows whatever it is fed."""
+
+    def __init__(self, out: torch.Tensor) -> None:
+        super().__init__()
+        self.out = out
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return self.out
+
+
+def test_pull_metrics_by_hand() -> None:
+    scale = 0.35  # EE_POS_SCALE_M
+    norm = EmpiricalNormalizer(40)
+    norm.var.fill_(1.0 - norm.eps)  # unit std: the input holds the EE position as it is
+    base = torch.tensor(DEFAULT_EE_POS_M)
+    x = torch.zeros(5, 40)
+    x[:, 30:33] = base  # the EE at the default pose
+    y = torch.zeros(5, 10)
+    y[:, 0] = -0.06 / scale  # the label pulls 6 cm back along -x ...
+    y[:, 9] = 1.0  # ... with the gripper closed
+    y[2, 0] = -0.02 / scale  # a 2 cm lead: not the pull proper
+    y[3, 9] = -1.0  # the gripper open: not a pull
+    w = torch.tensor([1.0, 1.0, 1.0, 1.0, 5.0])  # weight 5: a close label
+    pred = torch.zeros(5, 10)
+    pred[:, 0], pred[:, 1] = -0.03 / scale, 0.03 / scale  # 3 cm back, 3 cm aside
+    pred[:, 9] = 1.0
+    pred[1, 9] = -1.0  # lets go
+    assert pull_mask(y, w).tolist() == [True, True, True, False, False]
+    m = pull_metrics(_Fixed(pred), norm, x, y, w)
+    assert m["pull_samples"] == 2
+    assert m["pull_lead_label_m"] == pytest.approx(0.06, abs=1e-6)
+    assert m["pull_lead_fit_m"] == pytest.approx(0.03, abs=1e-6)
+    assert m["pull_target_err_m"] == pytest.approx(np.hypot(0.03, 0.03), abs=1e-6)
+    assert m["pull_gripper_agreement"] == 0.5
+    with pytest.raises(ConfigError, match="no pull samples"):
+        pull_metrics(_Fixed(pred), norm, x, y, torch.full((5,), 5.0))
