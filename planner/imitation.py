@@ -48,6 +48,7 @@ test objects; docs/planner.md, "Stage 14"):
 from __future__ import annotations
 
 import argparse
+import copy
 import json
 import math
 import multiprocessing as mp
@@ -393,6 +394,43 @@ def fit_actor(
     return {"loss_train": loss_tr, "loss_val": loss_val, "fit_steps": step, "lr_end": float(opt.param_groups[0]["lr"])}
 
 
+@torch.no_grad()
+def pool_loss(
+    actor: torch.nn.Module, inputs: torch.Tensor, labels: torch.Tensor, weights: torch.Tensor, chunk: int = 65536
+) -> float:
+    """The weighted MSE of ``actor`` over the whole pool (the loss :func:`fit_actor` lowers)."""
+    total, wsum = 0.0, float(weights.sum())
+    for k in range(0, len(inputs), chunk):
+        per_sample = ((actor(inputs[k : k + chunk]) - labels[k : k + chunk]) ** 2).mean(-1)
+        total += float((weights[k : k + chunk] * per_sample).sum())
+    return total / wsum
+
+
+def fit_round(
+    actor: torch.nn.Module,
+    inputs: torch.Tensor,
+    labels: torch.Tensor,
+    weights: torch.Tensor,
+    reject_worse: bool,
+    **fit_kwargs: Any,
+) -> dict[str, Any]:
+    """:func:`fit_actor` on one round's pool; with ``reject_worse``, a fit that ends with a higher
+    pool loss (:func:`pool_loss`) than the actor it started from is undone, the actor keeping its
+    weights (``fit_rejected``). A fresh Adam at the rates DAgger uses now and then blows up late
+    in a run: stage 16's last fit ended at three times the loss of the actor before it on every
+    round's samples, its base-velocity error thirty times (docs/planner.md, "Stage 16")."""
+    if not reject_worse:
+        return fit_actor(actor, inputs, labels, weights=weights, **fit_kwargs)
+    before_state = copy.deepcopy(actor.state_dict())
+    before = pool_loss(actor, inputs, labels, weights)
+    fit = fit_actor(actor, inputs, labels, weights=weights, **fit_kwargs)
+    after = pool_loss(actor, inputs, labels, weights)
+    rejected = after > before
+    if rejected:
+        actor.load_state_dict(before_state)
+    return {**fit, "pool_loss_before": before, "pool_loss_after": after, "fit_rejected": rejected}
+
+
 def _rate(ds: list[EpisodeData], key: str) -> float | None:
     return float(np.mean([getattr(d, key) for d in ds])) if ds else None
 
@@ -423,6 +461,7 @@ def run(
     save_data: bool = False,
     fresh_objects: int = 0,
     pull_weight: float = 1.0,
+    reject_worse_fits: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -453,6 +492,7 @@ def run(
         "batch": batch,
         "grasp_weight": grasp_weight,
         "pull_weight": pull_weight,
+        "reject_worse_fits": reject_worse_fits,
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
         "max_wall_s": max_wall_s,
@@ -478,7 +518,19 @@ def run(
         x = torch.from_numpy(np.concatenate(pool_x))
         y = torch.from_numpy(np.concatenate(pool_y))
         w = torch.from_numpy(np.concatenate(pool_w))
-        fit = fit_actor(model.actor, x, y, epochs, lr, seed + k, batch, w, max_fit_steps, cosine)
+        fit = fit_round(
+            model.actor,
+            x,
+            y,
+            w,
+            reject_worse_fits,
+            epochs=epochs,
+            lr=lr,
+            seed=seed + k,
+            batch=batch,
+            max_steps=max_fit_steps,
+            cosine=cosine,
+        )
         if action_std is not None:
             with torch.no_grad():
                 model.log_std.fill_(float(np.log(action_std)))
@@ -550,6 +602,11 @@ def main(argv: list[str] | None = None) -> None:
         default=1.0,
         help="fitting weight of the feedback teacher's pull labels (their lead is a few cm on top of the EE)",
     )
+    p.add_argument(
+        "--reject-worse-fits",
+        action="store_true",
+        help="undo a round's fit that ends with a higher loss on the pool than the actor it started from",
+    )
     p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
     p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
     p.add_argument(
@@ -593,6 +650,7 @@ def main(argv: list[str] | None = None) -> None:
         a.save_data,
         a.fresh_objects,
         a.pull_weight,
+        a.reject_worse_fits,
     )
 
 

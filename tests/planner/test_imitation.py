@@ -193,3 +193,26 @@ def test_dagger_workers_run_episodes_on_fresh_objects(tmp_path):
     # grasp weight and some the pull weight; a pull label keeps the gripper closed.
     assert set(np.unique(d.weights)) == {1.0, 3.0, 5.0}
     assert np.all(d.labels[d.weights == 3.0, 9] == 1.0)
+
+
+def test_fit_round_undoes_a_fit_that_ends_worse():
+    from planner.imitation import fit_round, pool_loss
+
+    torch.manual_seed(0)
+    x = torch.randn(512, 3)
+    y = x @ torch.tensor([[1.0], [-2.0], [0.5]])
+    w = torch.ones(512)
+    actor = torch.nn.Linear(3, 1)
+    start = pool_loss(actor, x, y, w)
+    good = fit_round(actor, x, y, w, True, epochs=40, lr=1e-2, seed=0, batch=64)
+    assert not good["fit_rejected"] and good["pool_loss_before"] == pytest.approx(start)
+    assert good["pool_loss_after"] < 0.01 * start
+    kept = {k: v.clone() for k, v in actor.state_dict().items()}
+    # A rate far too high throws the fit off: it is undone and the actor keeps its weights.
+    bad = fit_round(actor, x, y, w, True, epochs=2, lr=1e4, seed=0, batch=64)
+    assert bad["fit_rejected"] and bad["pool_loss_after"] > bad["pool_loss_before"]
+    for k, v in actor.state_dict().items():
+        assert torch.equal(v, kept[k])
+    # Without the guard the same fit stands.
+    plain = fit_round(actor, x, y, w, False, epochs=2, lr=1e4, seed=0, batch=64)
+    assert "fit_rejected" not in plain and pool_loss(actor, x, y, w) > 100 * good["pool_loss_after"]
