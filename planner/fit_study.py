@@ -20,6 +20,11 @@ measured with it that a weight-1 fit keeps half of the pull lead:
 
 ``python -m planner.fit_study runs/dagger_bank_fresh --init runs/stage6_bank/planner.pt --rounds 1 2 3 4 5 6 7
 8 9 10 11 --eval-round 12 --batch 512 --settings 20:5e-3:cos 20:5e-3:cos:p5``
+
+``--check-fits`` fits nothing: it reports, per round, whether the run's own fit lowered the loss
+on its pool (:func:`check_fits`), the check ``planner.imitation --reject-worse-fits`` makes:
+
+``python -m planner.fit_study runs/dagger_pull5 --rounds 1 2 3 4 5 6 7 8 9 10 11 12 13 --check-fits``
 """
 
 from __future__ import annotations
@@ -35,7 +40,7 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
-from planner.imitation import fit_actor
+from planner.imitation import fit_actor, pool_loss
 from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer
 from planner.observations import EE_POS_SCALE_M
 from planner.policy import LearnedPlanner
@@ -177,18 +182,53 @@ def study(
     return out
 
 
+def check_fits(run_dir: Path, rounds: list[int]) -> list[dict[str, object]]:
+    """For each of ``rounds`` K, the pool loss (:func:`planner.imitation.pool_loss`, saved weights)
+    on the samples of rounds 1..K of the actor before round K's fit (``round_{K-1}``) and after
+    it (``round_K``): the check ``--reject-worse-fits`` makes during a run, made afterwards on a
+    run saved with ``--save-data``."""
+    out: list[dict[str, object]] = []
+    for k in rounds:
+        if k < 1:
+            raise ConfigError(f"round {k}: rounds count from 1")
+        x, y, w = load_pool(run_dir, list(range(1, k + 1)))
+        before, after = (
+            pool_loss(LearnedPlanner.from_checkpoint(run_dir / f"round_{j}" / "student.pt").model.actor, x, y, w)
+            for j in (k - 1, k)
+        )
+        row: dict[str, object] = {
+            "round": k,
+            "pool_loss_before": before,
+            "pool_loss_after": after,
+            "fit_rejected": after > before,
+        }
+        print(json.dumps(row), flush=True)
+        out.append(row)
+    return out
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("run_dir", type=Path, help="a planner.imitation run made with --save-data")
     p.add_argument("--init", type=Path, default=Path("planner/checkpoints/stage6/planner.pt"))
     p.add_argument("--rounds", type=int, nargs="+", required=True)
-    p.add_argument("--settings", nargs="+", required=True, help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT]")
+    p.add_argument("--settings", nargs="+", default=[], help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT]")
     p.add_argument("--batch", type=int, default=1024, help="mini-batch size of settings without :bBATCH")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--eval-round", type=int, default=None, help="report the fitted actor's pull on this round's samples"
     )
+    p.add_argument(
+        "--check-fits",
+        action="store_true",
+        help="instead of fitting, report whether each round's saved fit lowered its pool's loss (check_fits)",
+    )
     a = p.parse_args(argv)
+    if a.check_fits:
+        check_fits(a.run_dir, a.rounds)
+        return
+    if not a.settings:
+        p.error("--settings is required (or --check-fits)")
     study(a.init, a.run_dir, a.rounds, [FitSetting.parse(s) for s in a.settings], a.batch, a.seed, a.eval_round)
 
 

@@ -97,3 +97,32 @@ def test_pull_metrics_by_hand() -> None:
     assert m["pull_gripper_agreement"] == 0.5
     with pytest.raises(ConfigError, match="no pull samples"):
         pull_metrics(_Fixed(pred), norm, x, y, torch.full((5,), 5.0))
+
+
+def test_check_fits_flags_a_fit_that_ends_worse(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    from planner.imitation import save_student
+
+    model = LearnedPlanner.from_checkpoint(STAGE6).model
+    config = STAGE6.parent / "config.json"
+    rng = np.random.default_rng(0)
+    x = torch.from_numpy(rng.normal(size=(300, model.actor_dim)).astype(np.float32))
+    with torch.no_grad():
+        y = model.actor(x)  # labels the saved actor meets exactly
+    for k in (1, 2):
+        (tmp_path / f"round_{k}").mkdir()
+        np.savez(
+            tmp_path / f"round_{k}" / "data.npz", inputs=x.numpy(), labels=y.numpy(), weights=np.ones(300, np.float32)
+        )
+    save_student(model, config, tmp_path / "round_0" / "student.pt")
+    save_student(model, config, tmp_path / "round_1" / "student.pt")  # a fit that changed nothing
+    with torch.no_grad():
+        for prm in model.actor.parameters():
+            prm.mul_(3.0)  # a fit thrown off
+    save_student(model, config, tmp_path / "round_2" / "student.pt")
+    main([str(tmp_path), "--rounds", "1", "2", "--check-fits"])
+    rows = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
+    assert [r["round"] for r in rows] == [1, 2]
+    assert rows[0]["pool_loss_before"] == pytest.approx(0.0, abs=1e-10) and not rows[0]["fit_rejected"]
+    assert rows[1]["pool_loss_after"] > rows[1]["pool_loss_before"] and rows[1]["fit_rejected"]
+    with pytest.raises(SystemExit):
+        main([str(tmp_path), "--rounds", "1"])  # neither --settings nor --check-fits
