@@ -43,6 +43,11 @@ test objects; docs/planner.md, "Stage 14"):
 ``python -m planner.imitation --init runs/stage6_bank/planner.pt --out-dir runs/dagger_bank_fresh
 --rounds ideal:0.5:1 ideal:0.2:1 ideal:0.1:1x12 --fresh-objects 45 --teacher feedback --epochs 20 --batch 512
 --grasp-weight 5 --lr 5e-3 --cosine --max-wall-s 2245``
+
+``--pull-weight W`` weights the teacher's pull labels W in the fit, as ``--grasp-weight`` does its
+reach and close labels: at weight 1 the fit keeps half of the pull's lead ("Stage 16"; it did not
+raise full-stack success). ``--reject-worse-fits`` undoes a round's fit that ends with a higher
+loss on its pool than the actor it started from (:func:`fit_round`).
 """
 
 from __future__ import annotations
