@@ -71,7 +71,7 @@ from openheart.errors import ConfigError
 from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
-from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig
+from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig, with_overrides
 
 #: ``scripted``: :class:`planner.scripted.ScriptedPlanner` (a phase clock, perception only);
 #: ``feedback``: :class:`planner.teacher.FeedbackTeacher` (state feedback, privileged facts);
@@ -92,7 +92,11 @@ class DaggerPlanner:
 
     control_dt_s = 0.02
 
-    def __init__(self, student: LearnedPlanner, beta: float, teacher: str = "scripted") -> None:
+    def __init__(
+        self, student: LearnedPlanner, beta: float, teacher: str = "scripted", teacher_set: tuple[str, ...] = ()
+    ) -> None:
+        """``teacher_set``: ``FIELD=VALUE`` overrides of the feedback teacher's
+        :class:`planner.teacher.TeacherConfig` (:func:`planner.teacher.with_overrides`)."""
         if not 0.0 <= beta <= 1.0:
             raise ConfigError(f"beta must lie in [0, 1], got {beta}")
         if teacher not in TEACHERS:
@@ -101,7 +105,9 @@ class DaggerPlanner:
         self.expert: ScriptedPlanner | FeedbackTeacher = (
             ScriptedPlanner("handle")
             if teacher == "scripted"
-            else FeedbackTeacher(TeacherConfig(regrasp_on_stall=teacher == "feedback-regrasp"))
+            else FeedbackTeacher(
+                with_overrides(TeacherConfig(regrasp_on_stall=teacher == "feedback-regrasp"), teacher_set)
+            )
         )
         self.expert_drives = True
         self.inputs: list[np.ndarray] = []
@@ -264,10 +270,11 @@ def _init(
     grasp_weight: float,
     extra: tuple[str, ...] = (),
     pull_weight: float = 1.0,
+    teacher_set: tuple[str, ...] = (),
 ) -> None:
     torch.set_num_threads(1)
     student = LearnedPlanner.from_checkpoint(checkpoint)
-    planner = DaggerPlanner(student, beta, teacher)
+    planner = DaggerPlanner(student, beta, teacher, teacher_set)
     planner.grasp_weight, planner.pull_weight = grasp_weight, pull_weight
     _w.update(planner=planner, objs=load_objects(split, extra))
 
@@ -303,6 +310,7 @@ def collect(
     grasp_weight: float = 1.0,
     extra: tuple[str, ...] = (),
     pull_weight: float = 1.0,
+    teacher_set: tuple[str, ...] = (),
 ) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
     whose annotation files ``extra`` names."""
@@ -315,7 +323,7 @@ def collect(
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
     with mp.get_context("spawn").Pool(
-        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight)
+        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight, teacher_set)
     ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
@@ -467,6 +475,7 @@ def run(
     fresh_objects: int = 0,
     pull_weight: float = 1.0,
     reject_worse_fits: bool = False,
+    teacher_set: tuple[str, ...] = (),
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -478,6 +487,7 @@ def run(
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again."""
     _check_fresh_count(fresh_objects)  # before any work
+    with_overrides(TeacherConfig(), teacher_set)
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)
@@ -498,6 +508,7 @@ def run(
         "grasp_weight": grasp_weight,
         "pull_weight": pull_weight,
         "reject_worse_fits": reject_worse_fits,
+        "teacher_set": list(teacher_set),
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
         "max_wall_s": max_wall_s,
@@ -516,7 +527,7 @@ def run(
             folder = out_dir / f"round_{k + 1}" / "objects"
             extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
         fresh_names = {Path(q).stem for q in extra}
-        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight)
+        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight, teacher_set)
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         pool_w += [d.weights for d in data]
@@ -608,6 +619,13 @@ def main(argv: list[str] | None = None) -> None:
         help="fitting weight of the feedback teacher's pull labels (their lead is a few cm on top of the EE)",
     )
     p.add_argument(
+        "--teacher-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="override fields of the feedback teacher's TeacherConfig, e.g. back_up_x_m=0.45",
+    )
+    p.add_argument(
         "--reject-worse-fits",
         action="store_true",
         help="undo a round's fit that ends with a higher loss on the pool than the actor it started from",
@@ -656,6 +674,7 @@ def main(argv: list[str] | None = None) -> None:
         a.fresh_objects,
         a.pull_weight,
         a.reject_worse_fits,
+        tuple(a.teacher_set),
     )
 
 

@@ -31,7 +31,7 @@ a grasp from the fingers alone.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -116,6 +116,32 @@ class TeacherConfig:
     stall_mps: float = 0.01
     release_open_m: float = 0.06
     release_out_m: float = 0.06
+
+
+def with_overrides(cfg: TeacherConfig, items: list[str] | tuple[str, ...]) -> TeacherConfig:
+    """``cfg`` with ``FIELD=VALUE`` items applied (``--teacher-set back_up_x_m=0.45``); a field
+    that does not exist or a value of the wrong type is a :class:`ConfigError`."""
+    from openheart.errors import ConfigError
+
+    kinds = {f.name: f.type for f in fields(TeacherConfig)}
+    out: dict[str, object] = {}
+    for item in items:
+        name, sep, text = item.partition("=")
+        if not sep or name not in kinds:
+            raise ConfigError(f"teacher setting {item!r}: expected FIELD=VALUE with FIELD one of {', '.join(kinds)}")
+        kind = str(kinds[name])
+        try:
+            if kind == "bool":
+                if text not in ("true", "false"):
+                    raise ValueError(text)
+                out[name] = text == "true"
+            elif kind == "float":
+                out[name] = float(text)
+            else:
+                raise ConfigError(f"teacher setting {item!r}: {name} ({kind}) cannot be set from the command line")
+        except ValueError as e:
+            raise ConfigError(f"teacher setting {item!r}: {name} takes a {kind}") from e
+    return replace(cfg, **out)  # type: ignore[arg-type]
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         "teacher: the state-feedback imitation teacher, which reads simulator facts (a reference, not deployable); "
         "teacher-regrasp: the same, letting go of a stalled pull to grasp again",
     )
+    p.add_argument(
+        "--teacher-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="--planner teacher / teacher-regrasp: override fields of its TeacherConfig, e.g. back_up_x_m=0.45",
+    )
     p.add_argument("--checkpoint", type=Path, default=None, help="planner checkpoint (default: committed)")
     p.add_argument(
         "--trunk-limits",
@@ -79,16 +86,28 @@ def _eval(args: argparse.Namespace) -> int:
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
         if args.checkpoint is not None or args.stochastic:
             raise SystemExit("--checkpoint and --stochastic apply to --planner learned only")
+        from openheart.errors import ConfigError
         from planner.scripted import ScriptedPlanner
-        from planner.teacher import FeedbackTeacher, TeacherConfig
+        from planner.teacher import FeedbackTeacher, TeacherConfig, with_overrides
 
-        regrasp = TeacherConfig(regrasp_on_stall=args.planner == "teacher-regrasp")
+        if args.teacher_set and args.planner == "scripted":
+            raise SystemExit("--teacher-set applies to --planner teacher / teacher-regrasp only")
+        try:
+            regrasp = with_overrides(
+                TeacherConfig(regrasp_on_stall=args.planner == "teacher-regrasp"), args.teacher_set
+            )
+        except ConfigError as e:
+            raise SystemExit(str(e)) from e
         make_fixed = (
             partial(ScriptedPlanner, "handle") if args.planner == "scripted" else partial(FeedbackTeacher, regrasp)
         )
         out = evaluate(cfg, make_fixed, progress=not args.json, workers=args.workers)
         out["planner"] = args.planner
+        if args.teacher_set:
+            out["teacher_set"] = list(args.teacher_set)
     else:
+        if args.teacher_set:
+            raise SystemExit("--teacher-set applies to --planner teacher / teacher-regrasp only")
         ckpt = args.checkpoint or DEFAULT_CHECKPOINT
         LearnedPlanner.from_checkpoint(ckpt)  # fail early on a bad checkpoint
         deterministic = not args.stochastic
