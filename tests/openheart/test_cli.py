@@ -33,6 +33,13 @@ def test_eval_rejects_stochastic_for_the_scripted_planner() -> None:
     assert "--stochastic" in r.stderr
 
 
+def test_eval_refuses_a_bad_teacher_setting_and_one_for_another_planner() -> None:
+    r = _run("eval", "--planner", "teacher", "--teacher-set", "back_up=0.4", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "back_up_x_m" in r.stderr  # names the fields it knows
+    r = _run("eval", "--teacher-set", "back_up_x_m=0.45", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "--teacher-set" in r.stderr
+
+
 def test_eval_compare_reads_two_reports_and_refuses_a_broken_one(tmp_path) -> None:
     row = {"object": "test_00_left_bar", "direction": "left", "episode": 0, "seed": 0}
     (tmp_path / "a.json").write_text(json.dumps({"per_episode": [{**row, "success": False}]}))

@@ -94,6 +94,20 @@ def test_dagger_with_the_feedback_teacher_records_state_feedback_labels() -> Non
     assert isinstance(p.expert, FeedbackTeacher) and not p.expert.config.regrasp_on_stall
     q = DaggerPlanner(p.student, beta=0.0, teacher="feedback-regrasp")
     assert isinstance(q.expert, FeedbackTeacher) and q.expert.config.regrasp_on_stall
+    r = DaggerPlanner(p.student, beta=0.0, teacher="feedback", teacher_set=("back_up_x_m=0.45",))
+    assert isinstance(r.expert, FeedbackTeacher) and r.expert.config.back_up_x_m == 0.45
+
+
+def test_teacher_overrides_set_named_fields_and_refuse_the_rest() -> None:
+    from planner.teacher import with_overrides
+
+    base = TeacherConfig()
+    cfg = with_overrides(base, ["back_up_x_m=0.45", "regrasp_on_stall=true"])
+    assert cfg.back_up_x_m == 0.45 and cfg.regrasp_on_stall and cfg.hold_m == base.hold_m
+    assert with_overrides(base, []) == base
+    for bad in ("back_up=0.4", "back_up_x_m", "back_up_x_m=far", "regrasp_on_stall=1", "max_speed_mps=0.3"):
+        with pytest.raises(ConfigError):
+            with_overrides(base, [bad])
 
 
 def test_targets_lead_toward_the_goal_and_correct_a_steady_error_near_it() -> None:
