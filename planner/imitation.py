@@ -487,7 +487,7 @@ def run(
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again."""
     _check_fresh_count(fresh_objects)  # before any work
-    with_overrides(TeacherConfig(), teacher_set)
+    with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)
