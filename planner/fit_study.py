@@ -154,6 +154,8 @@ def study(
     eval_round: int | None = None,
 ) -> list[dict[str, object]]:
     x, y, w = load_pool(run_dir, rounds)
+    if any(s.pull_weight is not None for s in settings) and not bool(pull_mask(y, w).any()):
+        raise ConfigError(f"{run_dir}: no pull samples to reweight (:pWEIGHT needs a run made with --pull-weight 1)")
     held = None if eval_round is None else load_pool(run_dir, [eval_round])
     out: list[dict[str, object]] = []
     for s in settings:
@@ -187,11 +189,12 @@ def check_fits(run_dir: Path, rounds: list[int]) -> list[dict[str, object]]:
     on the samples of rounds 1..K of the actor before round K's fit (``round_{K-1}``) and after
     it (``round_K``): the check ``--reject-worse-fits`` makes during a run, made afterwards on a
     run saved with ``--save-data``."""
+    if min(rounds) < 1:
+        raise ConfigError(f"round {min(rounds)}: rounds count from 1")
+    per_round = [load_pool(run_dir, [j]) for j in range(1, max(rounds) + 1)]  # each file read once
     out: list[dict[str, object]] = []
     for k in rounds:
-        if k < 1:
-            raise ConfigError(f"round {k}: rounds count from 1")
-        x, y, w = load_pool(run_dir, list(range(1, k + 1)))
+        x, y, w = (torch.cat([r[i] for r in per_round[:k]]) for i in range(3))
         before, after = (
             pool_loss(LearnedPlanner.from_checkpoint(run_dir / f"round_{j}" / "student.pt").model.actor, x, y, w)
             for j in (k - 1, k)

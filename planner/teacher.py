@@ -38,6 +38,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
+from openheart.errors import ConfigError
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS, heading_rotation
 from planner.rotations import quat_to_matrix, yaw_of_quat
@@ -121,8 +122,6 @@ class TeacherConfig:
 def with_overrides(cfg: TeacherConfig, items: list[str] | tuple[str, ...]) -> TeacherConfig:
     """``cfg`` with ``FIELD=VALUE`` items applied (``--teacher-set back_up_x_m=0.45``); a field
     that does not exist or a value of the wrong type is a :class:`ConfigError`."""
-    from openheart.errors import ConfigError
-
     kinds = {f.name: f.type for f in fields(TeacherConfig)}
     out: dict[str, object] = {}
     for item in items:

@@ -126,3 +126,14 @@ def test_check_fits_flags_a_fit_that_ends_worse(tmp_path: Path, capsys: pytest.C
     assert rows[1]["pool_loss_after"] > rows[1]["pool_loss_before"] and rows[1]["fit_rejected"]
     with pytest.raises(SystemExit):
         main([str(tmp_path), "--rounds", "1"])  # neither --settings nor --check-fits
+
+
+def test_a_pull_weight_without_pull_samples_is_refused(tmp_path: Path) -> None:
+    n_in = LearnedPlanner.from_checkpoint(STAGE6).model.actor_dim
+    (tmp_path / "round_1").mkdir()
+    y = np.zeros((50, 10), np.float32)
+    y[:, 9] = -1.0  # the gripper open throughout: nothing to reweight
+    x = np.zeros((50, n_in), np.float32)
+    np.savez(tmp_path / "round_1" / "data.npz", inputs=x, labels=y, weights=np.ones(50, np.float32))
+    with pytest.raises(ConfigError, match="no pull samples"):
+        main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3:p5"])
