@@ -47,7 +47,8 @@ test objects; docs/planner.md, "Stage 14"):
 ``--pull-weight W`` weights the teacher's pull labels W in the fit, as ``--grasp-weight`` does its
 reach and close labels: at weight 1 the fit keeps half of the pull's lead ("Stage 16"; it did not
 raise full-stack success). ``--reject-worse-fits`` undoes a round's fit that ends with a higher
-loss on its pool than the actor it started from (:func:`fit_round`).
+loss on its pool than the actor it started from (:func:`fit_round`). ``--keep-optimizer`` fits
+every round with one Adam instead of a fresh one per round ("Stage 18").
 """
 
 from __future__ import annotations
@@ -345,6 +346,7 @@ def fit_actor(
     max_steps: int | None = None,
     cosine: bool = False,
     warmup: float = 0.0,
+    optimizer: torch.optim.Optimizer | None = None,
 ) -> dict[str, float]:
     """Fit ``actor`` (input -> action mean) to ``labels`` by MSE, each sample weighted by
     ``weights`` (default 1); returns the train and held-out (unweighted) loss.
@@ -355,14 +357,24 @@ def fit_actor(
     ``warmup`` (a fraction of the steps) ramps the rate linearly from zero first, the usual guard
     for a fresh Adam started at full rate on an already fitted actor. Off by default: against
     the divergence of a batch-256 fit at rate 1e-2 it made the loss worse, not better
-    (docs/planner.md, "Stage 12"); a lower rate was the fix."""
+    (docs/planner.md, "Stage 12"); a lower rate was the fix.
+
+    ``optimizer``, an Adam over ``actor``'s parameters from an earlier fit, is used instead of a
+    fresh one: its moment estimates carry over and its rate is set back to ``lr``. A fresh Adam's
+    first steps move every weight by about ``lr`` whatever its gradient's scale."""
     g = torch.Generator().manual_seed(seed)
     n = len(inputs)
     w_all = torch.ones(n) if weights is None else weights.float()
     perm = torch.randperm(n, generator=g)
     n_val = max(1, n // 20)
     val, tr = perm[:n_val], perm[n_val:]
-    opt = torch.optim.Adam(actor.parameters(), lr=lr)
+    if optimizer is None:
+        opt = torch.optim.Adam(actor.parameters(), lr=lr)
+    else:
+        opt = optimizer
+        for group in opt.param_groups:
+            group["lr"] = lr
+            group["initial_lr"] = lr  # what a new scheduler anneals from
     per_epoch = -(-len(tr) // batch)
     total_steps = epochs * per_epoch if max_steps is None else min(epochs * per_epoch, max_steps)
     if not 0.0 <= warmup < 1.0:
@@ -435,12 +447,16 @@ def fit_round(
     if not reject_worse:
         return fit_actor(actor, inputs, labels, weights=weights, **fit_kwargs)
     before_state = copy.deepcopy(actor.state_dict())
+    opt = fit_kwargs.get("optimizer")
+    before_opt = copy.deepcopy(opt.state_dict()) if opt is not None else None
     before = pool_loss(actor, inputs, labels, weights)
     fit = fit_actor(actor, inputs, labels, weights=weights, **fit_kwargs)
     after = pool_loss(actor, inputs, labels, weights)
     rejected = after > before
     if rejected:
         actor.load_state_dict(before_state)
+        if opt is not None and before_opt is not None:
+            opt.load_state_dict(before_opt)
     return {**fit, "pool_loss_before": before, "pool_loss_after": after, "fit_rejected": rejected}
 
 
@@ -476,6 +492,7 @@ def run(
     pull_weight: float = 1.0,
     reject_worse_fits: bool = False,
     teacher_set: tuple[str, ...] = (),
+    keep_optimizer: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -485,13 +502,15 @@ def run(
     With ``max_wall_s``, a round starts only if the run's wall-clock after it, at the length of
     the round before, stays within ``max_wall_s``; the rounds not run are reported. With
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
-    weights), so fits can be studied without collecting again."""
+    weights), so fits can be studied without collecting again. With ``keep_optimizer`` one Adam
+    fits every round, its moment estimates carried from round to round (:func:`fit_actor`)."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     torch.manual_seed(seed)
     t0 = time.time()
     student = LearnedPlanner.from_checkpoint(init)
     model = student.model
+    optimizer = torch.optim.Adam(model.actor.parameters(), lr=lr) if keep_optimizer else None
     config_json = init.parent / "config.json"
     ckpt = out_dir / "round_0" / "student.pt"
     save_student(model, config_json, ckpt)
@@ -508,6 +527,7 @@ def run(
         "grasp_weight": grasp_weight,
         "pull_weight": pull_weight,
         "reject_worse_fits": reject_worse_fits,
+        "keep_optimizer": keep_optimizer,
         "teacher_set": list(teacher_set),
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
@@ -546,6 +566,7 @@ def run(
             batch=batch,
             max_steps=max_fit_steps,
             cosine=cosine,
+            optimizer=optimizer,
         )
         if action_std is not None:
             with torch.no_grad():
@@ -630,6 +651,11 @@ def main(argv: list[str] | None = None) -> None:
         action="store_true",
         help="undo a round's fit that ends with a higher loss on the pool than the actor it started from",
     )
+    p.add_argument(
+        "--keep-optimizer",
+        action="store_true",
+        help="fit every round with one Adam, its moment estimates carried over (default: a fresh Adam per round)",
+    )
     p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
     p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
     p.add_argument(
@@ -675,6 +701,7 @@ def main(argv: list[str] | None = None) -> None:
         a.pull_weight,
         a.reject_worse_fits,
         tuple(a.teacher_set),
+        a.keep_optimizer,
     )
 
 

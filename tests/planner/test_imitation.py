@@ -216,3 +216,44 @@ def test_fit_round_undoes_a_fit_that_ends_worse():
     # Without the guard the same fit stands.
     plain = fit_round(actor, x, y, w, False, epochs=2, lr=1e4, seed=0, batch=64)
     assert "fit_rejected" not in plain and pool_loss(actor, x, y, w) > 100 * good["pool_loss_after"]
+
+
+def test_fit_actor_keeps_a_given_optimizer_and_resets_its_rate(monkeypatch):
+    torch.manual_seed(0)
+    x, y = torch.randn(1000, 4), torch.randn(1000, 2)
+    actor = torch.nn.Linear(4, 2)
+    rates: list[float] = []
+    step = torch.optim.Adam.step
+
+    def spy(self, *args, **kwargs):  # records the rate each gradient step is taken at
+        rates.append(self.param_groups[0]["lr"])
+        return step(self, *args, **kwargs)
+
+    monkeypatch.setattr(torch.optim.Adam, "step", spy)
+    opt = torch.optim.Adam(actor.parameters(), lr=1e-2)
+    fit_actor(actor, x, y, epochs=1, lr=1e-2, seed=0, batch=100, cosine=True, optimizer=opt)
+    assert opt.param_groups[0]["lr"] == pytest.approx(0.0, abs=1e-12)
+    assert [int(s["step"]) for s in opt.state.values()] == [10, 10]  # 950 training samples, batches of 100
+    # The second fit goes on with the same moments (20 steps in all) from the full rate again.
+    fit_actor(actor, x, y, epochs=1, lr=5e-3, seed=1, batch=100, cosine=True, optimizer=opt)
+    assert len(rates) == 20 and rates[0] == pytest.approx(1e-2)
+    assert rates[10] == pytest.approx(5e-3) and rates[15] == pytest.approx(2.5e-3)
+    assert [int(s["step"]) for s in opt.state.values()] == [20, 20]
+
+
+def test_fit_round_undoes_the_optimizer_with_the_weights():
+    from planner.imitation import fit_round
+
+    torch.manual_seed(0)
+    x = torch.randn(512, 3)
+    y = x @ torch.tensor([[1.0], [-2.0], [0.5]])
+    w = torch.ones(512)
+    actor = torch.nn.Linear(3, 1)
+    opt = torch.optim.Adam(actor.parameters(), lr=1e-2)
+    fit_round(actor, x, y, w, True, epochs=5, lr=1e-2, seed=0, batch=64, optimizer=opt)
+    moments = {k: {n: t.clone() for n, t in s.items()} for k, s in opt.state.items()}
+    bad = fit_round(actor, x, y, w, True, epochs=2, lr=1e4, seed=0, batch=64, optimizer=opt)
+    assert bad["fit_rejected"]
+    for p, s in opt.state.items():
+        for n, t in s.items():
+            assert torch.equal(t, moments[p][n])
