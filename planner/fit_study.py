@@ -10,7 +10,9 @@ held-out loss and its wall-clock, one JSON line per setting:
 A setting is ``EPOCHS:LR``, optionally followed by ``:cos`` (cosine annealing to zero) and
 ``:bBATCH`` (its own mini-batch size instead of ``--batch``) and ``:wWARMUP`` (a linear warm-up
 over that fraction of the steps) and ``:pWEIGHT`` (the fitting weight of the pull samples,
-:func:`pull_mask`), e.g. ``10:1e-2:cos:b256:w0.05`` or ``20:5e-3:cos:b512:p5``.
+:func:`pull_mask`) and ``:aH1-H2-...`` (a freshly initialised actor with these hidden widths
+instead of the initial one), e.g. ``10:1e-2:cos:b256:w0.05``, ``20:5e-3:cos:b512:p5`` or
+``20:5e-3:cos:a512-256-128``.
 
 With ``--eval-round K`` each row also reports how the fitted actor pulls on round K's samples
 (:func:`pull_metrics`; hold K out of ``--rounds`` for a held-out figure): the median lead of the
@@ -41,8 +43,8 @@ import torch
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
 from planner.imitation import fit_actor, pool_loss
-from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer
-from planner.observations import EE_POS_SCALE_M
+from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer, mlp
+from planner.observations import ACTION_DIM, EE_POS_SCALE_M
 from planner.policy import LearnedPlanner
 
 #: The measured EE position (heading frame) inside the actor's input, which starts with the
@@ -58,6 +60,7 @@ class FitSetting:
     batch: int | None = None  # None: the study's --batch
     warmup: float = 0.0
     pull_weight: float | None = None  # None: the weights as saved
+    actor_hidden: tuple[int, ...] | None = None  # None: the initial actor, warm
 
     @classmethod
     def parse(cls, text: str) -> FitSetting:
@@ -66,6 +69,7 @@ class FitSetting:
             if len(parts) < 2:
                 raise ValueError(text)
             cosine, batch, warmup, pull = False, None, None, None
+            hidden: tuple[int, ...] | None = None
             for extra in parts[2:]:
                 if extra == "cos" and not cosine:
                     cosine = True
@@ -75,18 +79,23 @@ class FitSetting:
                     warmup = float(extra[1:])
                 elif extra.startswith("p") and pull is None:
                     pull = float(extra[1:])
+                elif extra.startswith("a") and hidden is None:
+                    hidden = tuple(int(h) for h in extra[1:].split("-"))
                 else:
                     raise ValueError(text)
-            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull)
+            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull, hidden)
         except ValueError as e:
             raise ConfigError(
-                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT], "
+                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...], "
                 "e.g. 20:1e-2:cos or 10:1e-2:cos:b256:w0.05"
             ) from e
         bad_pull = s.pull_weight is not None and not s.pull_weight > 0
-        if s.epochs < 1 or not s.lr > 0 or (s.batch is not None and s.batch < 1) or not 0 <= s.warmup < 1 or bad_pull:
+        bad_hidden = s.actor_hidden is not None and min(s.actor_hidden) < 1
+        bad_batch = s.batch is not None and s.batch < 1
+        if s.epochs < 1 or not s.lr > 0 or bad_batch or not 0 <= s.warmup < 1 or bad_pull or bad_hidden:
             raise ConfigError(
-                f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1, warmup in [0, 1) and pull weight > 0"
+                f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1, warmup in [0, 1), pull weight > 0 "
+                "and hidden widths >= 1"
             )
         return s
 
@@ -161,6 +170,8 @@ def study(
     for s in settings:
         torch.manual_seed(seed)
         model = LearnedPlanner.from_checkpoint(init).model
+        if s.actor_hidden is not None:
+            model.actor = mlp(model.actor_dim, s.actor_hidden, ACTION_DIM)
         actor = model.actor
         t0 = time.time()
         b = batch if s.batch is None else s.batch
@@ -173,11 +184,16 @@ def study(
             "warmup": s.warmup,
             "batch": b,
             "pull_weight": s.pull_weight,
+            "actor_hidden": None if s.actor_hidden is None else list(s.actor_hidden),
             "samples": len(x),
             **fit,
         }
         if held is not None:
-            row |= {"eval_round": eval_round, **pull_metrics(actor, model.normalizer, *held)}
+            row |= {
+                "eval_round": eval_round,
+                "eval_loss": pool_loss(actor, *held),
+                **pull_metrics(actor, model.normalizer, *held),
+            }
         row["wall_s"] = round(time.time() - t0, 1)
         print(json.dumps(row), flush=True)
         out.append(row)
@@ -215,7 +231,9 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("run_dir", type=Path, help="a planner.imitation run made with --save-data")
     p.add_argument("--init", type=Path, default=Path("planner/checkpoints/stage6/planner.pt"))
     p.add_argument("--rounds", type=int, nargs="+", required=True)
-    p.add_argument("--settings", nargs="+", default=[], help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT]")
+    p.add_argument(
+        "--settings", nargs="+", default=[], help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...]"
+    )
     p.add_argument("--batch", type=int, default=1024, help="mini-batch size of settings without :bBATCH")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(

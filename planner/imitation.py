@@ -471,6 +471,56 @@ def save_student(model: torch.nn.Module, config_json: Path, dst: Path) -> None:
         shutil.copyfile(config_json, dst.parent / "config.json")
 
 
+#: Settings a report made before they existed leaves out; their value then was the default.
+_SETTING_DEFAULTS: dict[str, Any] = {
+    "pull_weight": 1.0,
+    "reject_worse_fits": False,
+    "keep_optimizer": False,
+    "teacher_set": [],
+}
+
+
+def load_for_resume(
+    out_dir: Path, settings: dict[str, Any], rounds: list[Round]
+) -> tuple[dict[str, Any], tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]]]:
+    """The report of the run stopped in ``out_dir`` and its pool (inputs, labels, weights per
+    round, read from ``round_K/data.npz``), after checking that it was made with ``settings``,
+    that its rounds are the first of ``rounds`` and that some of ``rounds`` are left to run."""
+    f = out_dir / "dagger.json"
+    if not f.is_file():
+        raise ConfigError(f"nothing to resume: {f} not found")
+    try:
+        report = json.loads(f.read_text())
+        done = report["rounds"]
+    except (json.JSONDecodeError, KeyError, TypeError) as e:
+        raise ConfigError(f"{f}: not a DAgger report ({e})") from e
+    if not done:
+        raise ConfigError(f"{f}: no round finished; start the run afresh")
+    differ = [
+        f"{key} {report.get(key, _SETTING_DEFAULTS.get(key))!r} (run) != {value!r} (now)"
+        for key, value in settings.items()
+        if report.get(key, _SETTING_DEFAULTS.get(key)) != value
+    ]
+    if differ:
+        raise ConfigError(f"{f}: made with other settings; " + "; ".join(differ))
+    for k, entry in enumerate(done):
+        if k >= len(rounds):
+            raise ConfigError(f"{f}: {len(done)} rounds done, {len(rounds)} asked for; nothing left to run")
+        if (entry["low_level"], entry["beta"]) != (rounds[k].low_level, rounds[k].beta):
+            raise ConfigError(f"{f}: round {k + 1} ran {entry['low_level']}:{entry['beta']}, asked {rounds[k]}")
+    if len(done) >= len(rounds):
+        raise ConfigError(f"{f}: {len(done)} rounds done, {len(rounds)} asked for; nothing left to run")
+    pool: tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]] = ([], [], [])
+    for k in range(1, len(done) + 1):
+        data = out_dir / f"round_{k}" / "data.npz"
+        if not data.is_file():
+            raise ConfigError(f"{data} not found: only a run made with --save-data can be resumed")
+        with np.load(data) as z:
+            for part, key in zip(pool, ("inputs", "labels", "weights"), strict=True):
+                part.append(z[key])
+    return report, pool
+
+
 def run(
     init: Path,
     out_dir: Path,
@@ -493,6 +543,7 @@ def run(
     reject_worse_fits: bool = False,
     teacher_set: tuple[str, ...] = (),
     keep_optimizer: bool = False,
+    resume: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -503,21 +554,23 @@ def run(
     the round before, stays within ``max_wall_s``; the rounds not run are reported. With
     ``save_data`` each round's samples go to ``out_dir/round_K/data.npz`` (inputs, labels,
     weights), so fits can be studied without collecting again. With ``keep_optimizer`` one Adam
-    fits every round, its moment estimates carried from round to round (:func:`fit_actor`)."""
+    fits every round, its moment estimates carried from round to round (:func:`fit_actor`).
+
+    With ``resume``, a run stopped after round K (``out_dir/dagger.json``, made with the same
+    settings and ``save_data``) goes on from round K + 1 of ``rounds``: the pool is read back from
+    the saved samples, the student is round K's, and the wall-clock (and ``max_wall_s``) counts on
+    from the stopped run's (:func:`load_for_resume`)."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
+    if resume and keep_optimizer:
+        raise ConfigError("--resume with --keep-optimizer: the optimizer's state is not saved with a round")
     torch.manual_seed(seed)
     t0 = time.time()
-    student = LearnedPlanner.from_checkpoint(init)
-    model = student.model
-    optimizer = torch.optim.Adam(model.actor.parameters(), lr=lr) if keep_optimizer else None
     config_json = init.parent / "config.json"
-    ckpt = out_dir / "round_0" / "student.pt"
-    save_student(model, config_json, ckpt)
     pool_x: list[np.ndarray] = []
     pool_y: list[np.ndarray] = []
     pool_w: list[np.ndarray] = []
-    report: dict[str, Any] = {
+    settings: dict[str, Any] = {
         "init": str(init),
         "seed": seed,
         "teacher": teacher,
@@ -531,12 +584,29 @@ def run(
         "teacher_set": list(teacher_set),
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
-        "max_wall_s": max_wall_s,
         "fresh_objects": fresh_objects,
-        "rounds": [],
     }
     last_round_s = 0.0
+    if resume:
+        report, (pool_x, pool_y, pool_w) = load_for_resume(out_dir, settings, rounds)
+        report["max_wall_s"] = max_wall_s
+        report.pop("rounds_skipped", None)
+        report.setdefault("resumed_after_round", []).append(len(report["rounds"]))
+        done = report["rounds"]
+        t0 -= float(done[-1]["wall_s"])  # the clock counts on from where the run stopped
+        last_round_s = float(done[-1]["wall_s"]) - (float(done[-2]["wall_s"]) if len(done) > 1 else 0.0)
+        ckpt = out_dir / f"round_{len(done)}" / "student.pt"
+        student = LearnedPlanner.from_checkpoint(ckpt)
+    else:
+        report = {**settings, "max_wall_s": max_wall_s, "rounds": []}
+        student = LearnedPlanner.from_checkpoint(init)
+        ckpt = out_dir / "round_0" / "student.pt"
+        save_student(student.model, config_json, ckpt)
+    model = student.model
+    optimizer = torch.optim.Adam(model.actor.parameters(), lr=lr) if keep_optimizer else None
     for k, rnd in enumerate(rounds):
+        if k < len(report["rounds"]):
+            continue  # run before the resume
         t_round = time.time()
         if max_wall_s is not None and t_round - t0 + last_round_s > max_wall_s:
             report["rounds_skipped"] = len(rounds) - k
@@ -652,6 +722,11 @@ def main(argv: list[str] | None = None) -> None:
         help="undo a round's fit that ends with a higher loss on the pool than the actor it started from",
     )
     p.add_argument(
+        "--resume",
+        action="store_true",
+        help="go on with the run stopped in --out-dir (same settings, made with --save-data) after its last round",
+    )
+    p.add_argument(
         "--keep-optimizer",
         action="store_true",
         help="fit every round with one Adam, its moment estimates carried over (default: a fresh Adam per round)",
@@ -702,6 +777,7 @@ def main(argv: list[str] | None = None) -> None:
         a.reject_worse_fits,
         tuple(a.teacher_set),
         a.keep_optimizer,
+        a.resume,
     )
 
 

@@ -25,8 +25,9 @@ def test_fit_setting_parse() -> None:
     assert FitSetting.parse("10:1e-2:b512") == FitSetting(10, 1e-2, False, 512)
     assert FitSetting.parse("10:1e-2:cos:w0.05") == FitSetting(10, 1e-2, True, None, 0.05)
     assert FitSetting.parse("20:5e-3:cos:b512:p5") == FitSetting(20, 5e-3, True, 512, 0.0, 5.0)
+    assert FitSetting.parse("20:5e-3:a512-256") == FitSetting(20, 5e-3, False, actor_hidden=(512, 256))
     for bad in ("20", "20:x", "20:1e-3:lin", "0:1e-3", "5:0", "5:1e-3:b0", "5:1e-3:bx", "5:1e-3:cos:cos", "5:1e-3:w1",
-                "5:1e-3:p0", "5:1e-3:p2:p3"):  # fmt: skip
+                "5:1e-3:p0", "5:1e-3:p2:p3", "5:1e-3:a", "5:1e-3:a64-0", "5:1e-3:a64-x"):  # fmt: skip
         with pytest.raises(ConfigError):
             FitSetting.parse(bad)
 
@@ -42,11 +43,15 @@ def test_settings_are_fitted_to_the_saved_pool(tmp_path: Path, capsys: pytest.Ca
         y = np.tanh(x @ m).astype(np.float32)
         np.savez(tmp_path / f"round_{k}" / "data.npz", inputs=x, labels=y, weights=np.ones(600, np.float32))
     main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "2", "--settings", "1:1e-3", "30:3e-3:cos",
-          "30:3e-3:cos:b128", "1:1e-3:p3", "--batch", "256", "--eval-round", "2"])  # fmt: skip
+          "30:3e-3:cos:b128", "1:1e-3:p3", "1:1e-3:a32", "--batch", "256", "--eval-round", "2"])  # fmt: skip
     rows = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
-    assert [r["samples"] for r in rows] == [1200, 1200, 1200, 1200]
-    assert [r["batch"] for r in rows] == [256, 256, 128, 256]
-    assert [r["pull_weight"] for r in rows] == [None, None, None, 3.0]
+    assert [r["samples"] for r in rows] == [1200] * 5
+    assert [r["batch"] for r in rows] == [256, 256, 128, 256, 256]
+    assert [r["pull_weight"] for r in rows] == [None, None, None, 3.0, None]
+    assert [r["actor_hidden"] for r in rows] == [None, None, None, None, [32]]
+    assert all(r["eval_loss"] > 0 for r in rows)
+    # A fresh one-layer actor of width 32 is not the warm initial actor: another fit, another loss.
+    assert rows[4]["loss_train"] != rows[0]["loss_train"]
     assert all(r["eval_round"] == 2 and r["pull_samples"] > 0 for r in rows)
     # Reweighting the pull samples changes the fit (the same seed and setting otherwise).
     assert rows[3]["loss_train"] != rows[0]["loss_train"]

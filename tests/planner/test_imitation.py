@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import numpy as np
@@ -257,3 +258,75 @@ def test_fit_round_undoes_the_optimizer_with_the_weights():
     for p, s in opt.state.items():
         for n, t in s.items():
             assert torch.equal(t, moments[p][n])
+
+
+def _stopped_run(tmp_path: Path) -> tuple[Path, dict]:
+    """A run directory as ``planner.imitation --save-data`` leaves it after one round."""
+    from planner.imitation import save_student
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    out = tmp_path / "dagger"
+    student = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    cfg = Path(DEFAULT_CHECKPOINT).parent / "config.json"
+    save_student(student.model, cfg, out / "round_0" / "student.pt")
+    save_student(student.model, cfg, out / "round_1" / "student.pt")
+    n, d = 40, student.model.actor_dim
+    np.savez(out / "round_1" / "data.npz", inputs=np.ones((n, d), np.float32), labels=np.zeros((n, 10), np.float32),
+             weights=np.ones(n, np.float32))  # fmt: skip
+    report = {
+        "init": str(DEFAULT_CHECKPOINT),
+        "seed": 0,
+        "teacher": "scripted",
+        "epochs": 30,
+        "lr": 1e-3,
+        "batch": 2048,
+        "grasp_weight": 1.0,
+        "max_fit_steps": None,
+        "cosine": False,
+        "max_wall_s": None,
+        "fresh_objects": 0,
+        "rounds": [{"round": 1, "low_level": "ideal", "beta": 0.5, "wall_s": 120.0}],
+    }  # fmt: skip  (made before pull_weight, reject_worse_fits, keep_optimizer and teacher_set existed)
+    (out / "dagger.json").write_text(json.dumps(report))
+    return out, report
+
+
+def test_resume_goes_on_from_the_stopped_round(tmp_path):
+    from planner.imitation import run
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    out, _ = _stopped_run(tmp_path)
+    rounds = [Round("ideal", 0.5, 1), Round("ideal", 0.1, 1), Round("ideal", 0.1, 1)]
+    # The budget is spent: the clock counts on from the stopped run's 120 s, so no round starts,
+    # yet the pool and the student were read back and the report keeps round 1.
+    rep = run(Path(DEFAULT_CHECKPOINT), out, rounds, max_wall_s=200.0, resume=True)
+    assert [r["round"] for r in rep["rounds"]] == [1] and rep["rounds_skipped"] == 2
+    assert rep["resumed_after_round"] == [1] and rep["wall_s"] >= 120.0
+    assert json.loads((out / "dagger.json").read_text())["resumed_after_round"] == [1]
+
+
+def test_resume_refuses_what_it_cannot_go_on_with(tmp_path):
+    from planner.imitation import run
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    ck = Path(DEFAULT_CHECKPOINT)
+    two = [Round("ideal", 0.5, 1), Round("ideal", 0.1, 1)]
+    with pytest.raises(ConfigError, match="nothing to resume"):
+        run(ck, tmp_path / "none", two, resume=True)
+    out, _ = _stopped_run(tmp_path)
+    with pytest.raises(ConfigError, match=r"lr 0.001 \(run\) != 0.005 \(now\)"):
+        run(ck, out, two, lr=5e-3, resume=True)
+    with pytest.raises(ConfigError, match=r"pull_weight 1\.0"):  # the default of a report without the key
+        run(ck, out, two, pull_weight=5.0, resume=True)
+    with pytest.raises(ConfigError, match=r"round 1 ran ideal:0\.5"):
+        run(ck, out, [Round("ideal", 0.2, 1)] * 2, resume=True)
+    with pytest.raises(ConfigError, match="nothing left to run"):
+        run(ck, out, two[:1], resume=True)
+    with pytest.raises(ConfigError, match="optimizer"):
+        run(ck, out, two, keep_optimizer=True, resume=True)
+    (out / "round_1" / "data.npz").unlink()
+    with pytest.raises(ConfigError, match="--save-data"):
+        run(ck, out, two, resume=True)
+    (out / "dagger.json").write_text("{not json")
+    with pytest.raises(ConfigError, match="not a DAgger report"):
+        run(ck, out, two, resume=True)
