@@ -12,8 +12,8 @@ every student; a student that differs there, or in shape, is refused.
 from __future__ import annotations
 
 import argparse
-import pickle
 import json
+import pickle
 import shutil
 from pathlib import Path
 
@@ -55,7 +55,11 @@ def average_students(srcs: list[Path], dst: Path) -> dict[str, object]:
     config = srcs[0].parent / "config.json"
     if config.is_file() and config.resolve() != (dst.parent / "config.json").resolve():
         shutil.copyfile(config, dst.parent / "config.json")
-    return {"students": [str(s) for s in srcs], "dst": str(dst), "actor_tensors": sum(k.startswith(ACTOR_PREFIX) for k in out)}
+    return {
+        "students": [str(s) for s in srcs],
+        "dst": str(dst),
+        "actor_tensors": sum(k.startswith(ACTOR_PREFIX) for k in out),
+    }
 
 
 def main(argv: list[str] | None = None) -> None:
