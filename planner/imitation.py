@@ -368,6 +368,7 @@ def fit_actor(
     perm = torch.randperm(n, generator=g)
     n_val = max(1, n // 20)
     val, tr = perm[:n_val], perm[n_val:]
+    opt: torch.optim.Optimizer
     if optimizer is None:
         opt = torch.optim.Adam(actor.parameters(), lr=lr)
     else:
