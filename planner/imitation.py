@@ -504,13 +504,11 @@ def load_for_resume(
     ]
     if differ:
         raise ConfigError(f"{f}: made with other settings; " + "; ".join(differ))
-    for k, entry in enumerate(done):
-        if k >= len(rounds):
-            raise ConfigError(f"{f}: {len(done)} rounds done, {len(rounds)} asked for; nothing left to run")
-        if (entry["low_level"], entry["beta"]) != (rounds[k].low_level, rounds[k].beta):
-            raise ConfigError(f"{f}: round {k + 1} ran {entry['low_level']}:{entry['beta']}, asked {rounds[k]}")
     if len(done) >= len(rounds):
         raise ConfigError(f"{f}: {len(done)} rounds done, {len(rounds)} asked for; nothing left to run")
+    for k, entry in enumerate(done):
+        if (entry["low_level"], entry["beta"]) != (rounds[k].low_level, rounds[k].beta):
+            raise ConfigError(f"{f}: round {k + 1} ran {entry['low_level']}:{entry['beta']}, asked {rounds[k]}")
     pool: tuple[list[np.ndarray], list[np.ndarray], list[np.ndarray]] = ([], [], [])
     for k in range(1, len(done) + 1):
         data = out_dir / f"round_{k}" / "data.npz"
