@@ -3,7 +3,10 @@
 ``python -m planner.plot RUN_DIR OUT.png``: a PPO run's ``metrics.csv``;
 ``python -m planner.plot RUN_DIR/dagger.json OUT.png [--baseline OTHER.json]``: a DAgger run
 (:mod:`planner.imitation`), success of the episodes the student and the teacher drove, and the
-fitting loss, per round; ``--baseline`` overlays another run's student success and loss, dashed.
+fitting loss, per round; ``--baseline`` overlays another run's student success and loss, dashed;
+``python -m planner.plot OUT.png --evals LABEL=EVAL.json ...``: the success rates of several
+``openheart eval --json`` reports side by side, with their 95 % intervals (``--paired``: on the
+episodes all of them ran).
 """
 
 from __future__ import annotations
@@ -13,6 +16,8 @@ import csv
 import json
 from pathlib import Path
 from typing import Any
+
+from openheart.errors import ConfigError
 
 
 def load_metrics(run_dir: Path) -> list[dict[str, float]]:
@@ -116,12 +121,91 @@ def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
     _save(fig, out)
 
 
+def _episode_keys(d: dict[str, Any]) -> dict[tuple[str, int, int], bool]:
+    return {(str(r["object"]), int(r["episode"]), int(r["seed"])): bool(r["success"]) for r in d["per_episode"]}
+
+
+def plot_evals(reports: list[tuple[str, Path]], out: Path, paired: bool = False) -> None:
+    """One bar per ``(label, openheart eval --json report)``: success rate, its 95 % interval and
+    the episode count. With ``paired`` every report is cut to the episodes (object, episode,
+    seed) that all of them ran, as ``openheart eval-compare`` pairs them, and the rate and its
+    Wilson interval are recomputed there. A report without ``success_rate`` (or, with
+    ``paired``, without ``per_episode`` records) is refused."""
+    from openheart.evaluation import wilson_interval
+
+    plt = _pyplot()
+    loaded = []
+    for label, f in reports:
+        try:
+            d = json.loads(f.read_text())
+            loaded.append((label, d, float(d["success_rate"]), d.get("success_ci95"), int(d["episodes"])))
+            if paired:
+                _episode_keys(d)
+        except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
+            raise ConfigError(f"{f}: not an openheart eval --json report with per-episode records ({e})") from e
+    rows = [(label, rate, ci, n) for label, _, rate, ci, n in loaded]
+    if paired:
+        per = [_episode_keys(d) for _, d, *_ in loaded]
+        common = set.intersection(*(set(e) for e in per))
+        if not common:
+            raise ConfigError("the reports share no episodes (object, episode, seed) to pair")
+        rows = []
+        for (label, *_), eps in zip(loaded, per, strict=True):
+            k = sum(eps[key] for key in common)
+            rows.append((label, k / len(common), list(wilson_interval(k, len(common))), len(common)))
+    fig, ax = plt.subplots(figsize=(max(5.0, 0.9 * len(rows) + 2.0), 3.8))
+    xs = range(len(rows))
+    ax.bar(xs, [r[1] for r in rows], color="tab:blue", alpha=0.8)
+    for x, (_, rate, ci, n) in zip(xs, rows, strict=True):
+        if ci is not None:
+            ax.errorbar(x, rate, yerr=[[rate - ci[0]], [ci[1] - rate]], color="k", capsize=3)
+        shade = "white" if rate > 0.12 else "black"  # inside the bar, or above a short one
+        ax.text(
+            x,
+            0.02 if rate > 0.12 else rate + 0.06,
+            f"{rate:.2f}\nn={n}",
+            ha="center",
+            va="bottom",
+            fontsize=7,
+            color=shade,
+        )
+    ax.set_xticks(list(xs), [r[0] for r in rows], rotation=30, ha="right", fontsize=7)
+    ax.set_ylim(0.0, 1.0)
+    ax.set_ylabel("success rate (95 % interval)")
+    ax.grid(alpha=0.3, axis="y")
+    _save(fig, out)
+
+
+def _parse_eval(text: str) -> tuple[str, Path]:
+    label, sep, path = text.partition("=")
+    if not sep or not label or not path:
+        raise argparse.ArgumentTypeError(f"expected LABEL=EVAL.json, got {text!r}")
+    return label, Path(path)
+
+
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("src", type=Path, help="a PPO run directory (metrics.csv) or a DAgger report (.json)")
-    p.add_argument("out", type=Path, help="the PNG to write")
+    p.add_argument(
+        "paths",
+        type=Path,
+        nargs="+",
+        help="SRC OUT.png: a PPO run directory (metrics.csv) or a DAgger report (.json), and the PNG to write; "
+        "with --evals only OUT.png",
+    )
     p.add_argument("--baseline", type=Path, default=None, help="DAgger only: another report to overlay, dashed")
+    p.add_argument(
+        "--evals", type=_parse_eval, nargs="+", default=None, metavar="LABEL=EVAL.json", help="eval reports to compare"
+    )
+    p.add_argument("--paired", action="store_true", help="with --evals: only the episodes every report ran")
     a = p.parse_args(argv)
+    if a.evals is not None:
+        if len(a.paths) != 1 or a.baseline is not None:
+            p.error("with --evals give only OUT.png (and no --baseline)")
+        plot_evals(a.evals, a.paths[0], a.paired)
+        return
+    if len(a.paths) != 2:
+        p.error("give SRC and OUT.png")
+    a.src, a.out = a.paths
     if a.src.suffix == ".json":
         plot_dagger(a.src, a.out, a.baseline)
     elif a.baseline is not None:

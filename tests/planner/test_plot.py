@@ -36,3 +36,48 @@ def test_the_cli_overlays_a_baseline_run(tmp_path: Path) -> None:
     assert (tmp_path / "out.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     with pytest.raises(SystemExit):  # a PPO run directory has no rounds to overlay
         main([str(tmp_path), str(tmp_path / "ppo.png"), "--baseline", str(tmp_path / "base.json")])
+
+
+def test_eval_reports_side_by_side(tmp_path: Path) -> None:
+    from openheart.errors import ConfigError
+    from planner.plot import plot_evals
+
+    def ep(obj: str, k: int, success: bool) -> dict:
+        return {"object": obj, "episode": k, "seed": k, "success": success}
+
+    # a: 4 episodes, the first two successes; b: 2 episodes (a's first two), no success.
+    a_eps = [ep("o", 0, True), ep("o", 1, True), ep("o", 2, False), ep("o", 3, False)]
+    b_eps = [ep("o", 0, False), ep("o", 1, False)]
+    for name, eps in (("a", a_eps), ("b", b_eps)):
+        rate = sum(e["success"] for e in eps) / len(eps)
+        report = {"success_rate": rate, "success_ci95": [0.0, 1.0], "episodes": len(eps), "per_episode": eps}
+        (tmp_path / f"{name}.json").write_text(json.dumps(report))
+    out = tmp_path / "evals.png"
+    main([str(out), "--evals", f"stage a={tmp_path / 'a.json'}", f"b={tmp_path / 'b.json'}"])
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    seen: list[list[float]] = []
+    import matplotlib.axes
+
+    bar = matplotlib.axes.Axes.bar
+
+    def spy(self, x, height, *args, **kwargs):  # the heights drawn
+        seen.append(list(height))
+        return bar(self, x, height, *args, **kwargs)
+
+    matplotlib.axes.Axes.bar = spy  # type: ignore[method-assign]
+    try:
+        plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "p.png", paired=True)
+        plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "u.png")
+    finally:
+        matplotlib.axes.Axes.bar = bar  # type: ignore[method-assign]
+    assert seen == [[1.0, 0.0], [0.5, 0.0]]  # paired: a on episodes 0 and 1 only (2 of 2)
+    (tmp_path / "bad.json").write_text(json.dumps({"rounds": []}))
+    with pytest.raises(ConfigError, match="not an openheart eval"):
+        plot_evals([("bad", tmp_path / "bad.json")], tmp_path / "bad.png")
+    for argv in (
+        [str(out), "--evals", "no-label.json"],
+        [str(out), str(tmp_path / "x.png"), "--evals", f"a={tmp_path / 'a.json'}"],
+        [str(tmp_path / "a.json")],
+    ):
+        with pytest.raises(SystemExit):
+            main(argv)
