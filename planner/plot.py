@@ -142,7 +142,8 @@ def plot_evals(reports: list[tuple[str, Path]], out: Path, paired: bool = False)
             if paired:
                 _episode_keys(d)
         except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
-            raise ConfigError(f"{f}: not an openheart eval --json report with per-episode records ({e})") from e
+            what = " with per-episode records" if paired else ""
+            raise ConfigError(f"{f}: not an openheart eval --json report{what} ({e})") from e
     rows = [(label, rate, ci, n) for label, _, rate, ci, n in loaded]
     if paired:
         per = [_episode_keys(d) for _, d, *_ in loaded]
@@ -203,6 +204,8 @@ def main(argv: list[str] | None = None) -> None:
             p.error("with --evals give only OUT.png (and no --baseline)")
         plot_evals(a.evals, a.paths[0], a.paired)
         return
+    if a.paired:
+        p.error("--paired goes with --evals")
     if len(a.paths) != 2:
         p.error("give SRC and OUT.png")
     a.src, a.out = a.paths

@@ -78,6 +78,7 @@ def test_eval_reports_side_by_side(tmp_path: Path) -> None:
         [str(out), "--evals", "no-label.json"],
         [str(out), str(tmp_path / "x.png"), "--evals", f"a={tmp_path / 'a.json'}"],
         [str(tmp_path / "a.json")],
+        [str(tmp_path / "a.json"), str(tmp_path / "x.png"), "--paired"],
     ):
         with pytest.raises(SystemExit):
             main(argv)
