@@ -134,42 +134,33 @@ def plot_evals(reports: list[tuple[str, Path]], out: Path, paired: bool = False)
     from openheart.evaluation import wilson_interval
 
     plt = _pyplot()
-    loaded = []
+    rows = []
+    per: list[dict[tuple[str, int, int], bool]] = []  # with paired: each report's episodes
     for label, f in reports:
         try:
             d = json.loads(f.read_text())
-            loaded.append((label, d, float(d["success_rate"]), d.get("success_ci95"), int(d["episodes"])))
+            rows.append((label, float(d["success_rate"]), d.get("success_ci95"), int(d["episodes"])))
             if paired:
-                _episode_keys(d)
+                per.append(_episode_keys(d))
         except (OSError, json.JSONDecodeError, KeyError, TypeError, ValueError) as e:
             what = " with per-episode records" if paired else ""
             raise ConfigError(f"{f}: not an openheart eval --json report{what} ({e})") from e
-    rows = [(label, rate, ci, n) for label, _, rate, ci, n in loaded]
     if paired:
-        per = [_episode_keys(d) for _, d, *_ in loaded]
         common = set.intersection(*(set(e) for e in per))
         if not common:
             raise ConfigError("the reports share no episodes (object, episode, seed) to pair")
-        rows = []
-        for (label, *_), eps in zip(loaded, per, strict=True):
-            k = sum(eps[key] for key in common)
-            rows.append((label, k / len(common), list(wilson_interval(k, len(common))), len(common)))
+        n = len(common)
+        wins = [sum(eps[key] for key in common) for eps in per]
+        rows = [(row[0], k / n, list(wilson_interval(k, n)), n) for row, k in zip(rows, wins, strict=True)]
     fig, ax = plt.subplots(figsize=(max(5.0, 0.9 * len(rows) + 2.0), 3.8))
     xs = range(len(rows))
     ax.bar(xs, [r[1] for r in rows], color="tab:blue", alpha=0.8)
     for x, (_, rate, ci, n) in zip(xs, rows, strict=True):
         if ci is not None:
             ax.errorbar(x, rate, yerr=[[rate - ci[0]], [ci[1] - rate]], color="k", capsize=3)
-        shade = "white" if rate > 0.12 else "black"  # inside the bar, or above a short one
-        ax.text(
-            x,
-            0.02 if rate > 0.12 else rate + 0.06,
-            f"{rate:.2f}\nn={n}",
-            ha="center",
-            va="bottom",
-            fontsize=7,
-            color=shade,
-        )
+        inside = rate > 0.12  # the figures inside the bar, or above a short one
+        y, shade = (0.02, "white") if inside else (rate + 0.06, "black")
+        ax.text(x, y, f"{rate:.2f}\nn={n}", ha="center", va="bottom", fontsize=7, color=shade)
     ax.set_xticks(list(xs), [r[0] for r in rows], rotation=30, ha="right", fontsize=7)
     ax.set_ylim(0.0, 1.0)
     ax.set_ylabel("success rate (95 % interval)")

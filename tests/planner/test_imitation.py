@@ -61,23 +61,29 @@ def test_fit_actor_caps_steps_and_anneals_to_zero():
     assert out["fit_steps"] == 23 and out["lr_end"] == pytest.approx(0.0, abs=1e-12)
 
 
-def test_fit_actor_warms_up_linearly_then_anneals(monkeypatch):
-    torch.manual_seed(0)
-    x, y = torch.randn(1000, 4), torch.randn(1000, 2)
-    actor = torch.nn.Linear(4, 2)
+@pytest.fixture
+def adam_rates(monkeypatch: pytest.MonkeyPatch) -> list[float]:
+    """The learning rate of every Adam step taken while the test runs, in order."""
     rates: list[float] = []
     step = torch.optim.Adam.step
 
-    def spy(self, *args, **kwargs):  # records the rate each gradient step is taken at
+    def spy(self, *args, **kwargs):
         rates.append(self.param_groups[0]["lr"])
         return step(self, *args, **kwargs)
 
     monkeypatch.setattr(torch.optim.Adam, "step", spy)
+    return rates
+
+
+def test_fit_actor_warms_up_linearly_then_anneals(adam_rates):
+    torch.manual_seed(0)
+    x, y = torch.randn(1000, 4), torch.randn(1000, 2)
+    actor = torch.nn.Linear(4, 2)
     # 50 steps, the first 10 (20 %) ramping up: 1/10, 2/10, ... of the rate, then the cosine.
     out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, cosine=True, warmup=0.2)
-    assert out["fit_steps"] == 50 and len(rates) == 50
-    assert rates[:3] == pytest.approx([1e-3, 2e-3, 3e-3]) and rates[9] == pytest.approx(1e-2)
-    assert rates[10] == pytest.approx(1e-2) and rates[30] == pytest.approx(0.5e-2)  # half-way down the cosine
+    assert out["fit_steps"] == 50 and len(adam_rates) == 50
+    assert adam_rates[:3] == pytest.approx([1e-3, 2e-3, 3e-3]) and adam_rates[9] == pytest.approx(1e-2)
+    assert adam_rates[10] == pytest.approx(1e-2) and adam_rates[30] == pytest.approx(0.5e-2)  # half-way down the cosine
     assert out["lr_end"] == pytest.approx(0.0, abs=1e-12)
     out = fit_actor(actor, x, y, epochs=5, lr=1e-2, seed=0, batch=100, warmup=0.2)  # no cosine: holds the rate
     assert out["lr_end"] == pytest.approx(1e-2)
@@ -219,26 +225,18 @@ def test_fit_round_undoes_a_fit_that_ends_worse():
     assert "fit_rejected" not in plain and pool_loss(actor, x, y, w) > 100 * good["pool_loss_after"]
 
 
-def test_fit_actor_keeps_a_given_optimizer_and_resets_its_rate(monkeypatch):
+def test_fit_actor_keeps_a_given_optimizer_and_resets_its_rate(adam_rates):
     torch.manual_seed(0)
     x, y = torch.randn(1000, 4), torch.randn(1000, 2)
     actor = torch.nn.Linear(4, 2)
-    rates: list[float] = []
-    step = torch.optim.Adam.step
-
-    def spy(self, *args, **kwargs):  # records the rate each gradient step is taken at
-        rates.append(self.param_groups[0]["lr"])
-        return step(self, *args, **kwargs)
-
-    monkeypatch.setattr(torch.optim.Adam, "step", spy)
     opt = torch.optim.Adam(actor.parameters(), lr=1e-2)
     fit_actor(actor, x, y, epochs=1, lr=1e-2, seed=0, batch=100, cosine=True, optimizer=opt)
     assert opt.param_groups[0]["lr"] == pytest.approx(0.0, abs=1e-12)
     assert [int(s["step"]) for s in opt.state.values()] == [10, 10]  # 950 training samples, batches of 100
     # The second fit goes on with the same moments (20 steps in all) from the full rate again.
     fit_actor(actor, x, y, epochs=1, lr=5e-3, seed=1, batch=100, cosine=True, optimizer=opt)
-    assert len(rates) == 20 and rates[0] == pytest.approx(1e-2)
-    assert rates[10] == pytest.approx(5e-3) and rates[15] == pytest.approx(2.5e-3)
+    assert len(adam_rates) == 20 and adam_rates[0] == pytest.approx(1e-2)
+    assert adam_rates[10] == pytest.approx(5e-3) and adam_rates[15] == pytest.approx(2.5e-3)
     assert [int(s["step"]) for s in opt.state.values()] == [20, 20]
 
 

@@ -38,7 +38,7 @@ def test_the_cli_overlays_a_baseline_run(tmp_path: Path) -> None:
         main([str(tmp_path), str(tmp_path / "ppo.png"), "--baseline", str(tmp_path / "base.json")])
 
 
-def test_eval_reports_side_by_side(tmp_path: Path) -> None:
+def test_eval_reports_side_by_side(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     from openheart.errors import ConfigError
     from planner.plot import plot_evals
 
@@ -64,12 +64,9 @@ def test_eval_reports_side_by_side(tmp_path: Path) -> None:
         seen.append(list(height))
         return bar(self, x, height, *args, **kwargs)
 
-    matplotlib.axes.Axes.bar = spy  # type: ignore[method-assign]
-    try:
-        plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "p.png", paired=True)
-        plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "u.png")
-    finally:
-        matplotlib.axes.Axes.bar = bar  # type: ignore[method-assign]
+    monkeypatch.setattr(matplotlib.axes.Axes, "bar", spy)
+    plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "p.png", paired=True)
+    plot_evals([("a", tmp_path / "a.json"), ("b", tmp_path / "b.json")], tmp_path / "u.png")
     assert seen == [[1.0, 0.0], [0.5, 0.0]]  # paired: a on episodes 0 and 1 only (2 of 2)
     (tmp_path / "bad.json").write_text(json.dumps({"rounds": []}))
     with pytest.raises(ConfigError, match="not an openheart eval"):
