@@ -24,11 +24,11 @@ from openheart.errors import ConfigError
 ACTOR_PREFIX = "actor."
 
 
-def average_students(srcs: list[Path], dst: Path) -> dict[str, object]:
-    """Write to ``dst`` the first student with its actor weights replaced by the mean over
-    ``srcs``; ``config.json`` is copied from beside the first."""
+def load_students(srcs: list[Path]) -> list[dict[str, torch.Tensor]]:
+    """The model state of each student in ``srcs``, after checking that they differ in the
+    actor's values only."""
     if len(srcs) < 2:
-        raise ConfigError(f"averaging needs two or more students, got {len(srcs)}")
+        raise ConfigError(f"combining students needs two or more, got {len(srcs)}")
     states = []
     for src in srcs:
         if not src.is_file():
@@ -46,6 +46,14 @@ def average_students(srcs: list[Path], dst: Path) -> dict[str, object]:
                 raise ConfigError(f"{src}: {k} has shape {tuple(v.shape)}, {srcs[0]} {tuple(first[k].shape)}")
             if not k.startswith(ACTOR_PREFIX) and not torch.equal(v, first[k]):
                 raise ConfigError(f"{src}: {k} differs from {srcs[0]}'s; only the actor may differ")
+    return states
+
+
+def average_students(srcs: list[Path], dst: Path) -> dict[str, object]:
+    """Write to ``dst`` the first student with its actor weights replaced by the mean over
+    ``srcs``; ``config.json`` is copied from beside the first."""
+    states = load_students(srcs)
+    first = states[0]
     out = {
         k: (torch.stack([sd[k].double() for sd in states]).mean(0).to(v.dtype) if k.startswith(ACTOR_PREFIX) else v)
         for k, v in first.items()

@@ -49,9 +49,27 @@ class ModelConfig:
     gate_hidden: tuple[int, ...] = (64,)
     artiest_mode: str = "gated"
     actor_hidden: tuple[int, ...] = (256, 128, 64)
+    #: Actor MLPs whose action means are averaged (:class:`MeanOfActors`); 1: a single actor.
+    actor_members: int = 1
     critic_hidden: tuple[int, ...] = (256, 128, 64)
     init_std: float = 0.6
     extra: dict[str, float] = field(default_factory=dict)
+
+
+class MeanOfActors(nn.Module):
+    """Several actor MLPs on one input; the action mean is their average.
+
+    An ensemble of students of one DAgger run (:mod:`planner.ensemble`): averaging the outputs
+    of policies fitted to the same labels cancels part of each one's fitting error, where
+    averaging their weights (:mod:`planner.average`) does not give a policy at all.
+    """
+
+    def __init__(self, members: list[nn.Module]) -> None:
+        super().__init__()
+        self.members = nn.ModuleList(members)
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        return torch.stack([m(x) for m in self.members]).mean(0)
 
 
 class EmpiricalNormalizer(nn.Module):
@@ -178,7 +196,13 @@ class PlannerModel(nn.Module):
         self.artiest = ArtIEst(cfg, layout.safe_dim)
         self.actor_dim = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
         self.critic_dim = self.actor_dim + PRIVILEGED_DIM + 1
-        self.actor = mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM)
+        if cfg.actor_members < 1:
+            raise ValueError(f"actor_members must be >= 1, got {cfg.actor_members}")
+        self.actor: nn.Module = (
+            mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM)
+            if cfg.actor_members == 1
+            else MeanOfActors([mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM) for _ in range(cfg.actor_members)])
+        )
         self.critic = mlp(self.critic_dim, cfg.critic_hidden, 1)
         self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(torch.log(torch.tensor(cfg.init_std)))))
 
@@ -203,13 +227,28 @@ class PlannerModel(nn.Module):
         mean = self.actor(actor_in)
         return torch.distributions.Normal(mean, self.log_std.exp().expand_as(mean))
 
+    @property
+    def alpha_in_actor(self) -> slice:
+        """Where ``alpha_mix`` lies in the actor's input."""
+        start = PROPRIO_DIM + self.cfg.latent_dim + self.layout.safe_dim
+        return slice(start, start + 3)
+
     @torch.no_grad()
     def act(
-        self, obs: torch.Tensor, deterministic: bool = False, generator: torch.Generator | None = None
+        self,
+        obs: torch.Tensor,
+        deterministic: bool = False,
+        generator: torch.Generator | None = None,
+        alpha: torch.Tensor | None = None,
     ) -> tuple[torch.Tensor, ArtiestOut, torch.Tensor]:
         """(action, ArtIEst outputs, the actor's input). A sampled action draws from ``generator``
-        when one is given (reproducible evaluation), else from torch's global generator."""
+        when one is given (reproducible evaluation), else from torch's global generator. ``alpha``
+        (batch, 3), a diagnostic: the actor sees it in place of ``alpha_mix`` (the ArtIEst outputs
+        returned are still ArtIEst's)."""
         actor_in, _, art, _ = self.features(obs)
+        if alpha is not None:
+            actor_in = actor_in.clone()
+            actor_in[..., self.alpha_in_actor] = alpha.to(actor_in.dtype)
         dist = self.distribution(actor_in)
         if deterministic:
             return dist.mean, art, actor_in

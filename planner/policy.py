@@ -7,6 +7,7 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import torch
@@ -17,6 +18,10 @@ from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
 from planner.networks import PlannerModel
 from planner.observations import ObsLayout, action_to_command
+from planner.rotations import quat_to_matrix
+
+if TYPE_CHECKING:
+    from planner.teacher import Privileged
 
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "planner.pt"
 
@@ -138,12 +143,16 @@ class LearnedPlanner:
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
         return np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
 
-    def decide(self, obs: np.ndarray) -> np.ndarray:
+    def decide(self, obs: np.ndarray, alpha: np.ndarray | None = None) -> np.ndarray:
         """The policy's action (10,) for ``obs``; updates the ArtIEst readouts and
-        ``last_actor_in`` (the actor's input for it)."""
+        ``last_actor_in`` (the actor's input for it). ``alpha`` (3,): a diagnostic, the actor
+        sees it in place of ``alpha_mix`` (:class:`OracleAlphaPlanner`)."""
         with torch.no_grad():
             action, art, actor_in = self.model.act(
-                torch.from_numpy(obs)[None], deterministic=self.deterministic, generator=self._generator
+                torch.from_numpy(obs)[None],
+                deterministic=self.deterministic,
+                generator=self._generator,
+                alpha=None if alpha is None else torch.as_tensor(alpha, dtype=torch.float32)[None],
             )
         self.last_actor_in = actor_in[0].numpy()
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
@@ -173,3 +182,30 @@ class LearnedPlanner:
                 cmd.stamp_s,
             )
         return cmd
+
+
+class OracleAlphaPlanner(LearnedPlanner):
+    """A diagnostic, not deployable: the learned planner with its actor fed the ground-truth
+    ``alpha`` (base frame, from the simulator) in place of ArtIEst's ``alpha_mix``.
+
+    It reads the simulator through ``see_privileged`` (as :mod:`planner.teacher` does), which
+    :func:`openheart.evaluation.run_episode` calls before every step. The gap between its
+    success and the learned planner's is what ArtIEst's error costs the policy. Its ArtIEst
+    readouts (and so the eval's ``artiest_err_*``) are still ArtIEst's own.
+    """
+
+    _alpha_world: np.ndarray | None = None
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        super().reset(state, perception, seed)
+        self._alpha_world = None
+
+    def see_privileged(self, priv: Privileged) -> None:
+        self._alpha_world = np.asarray(priv.alpha, dtype=float)
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        if self._alpha_world is None:
+            raise RuntimeError("OracleAlphaPlanner needs see_privileged before each act (openheart.evaluation)")
+        rot = quat_to_matrix(state.base_quat_xyzw)
+        obs = self.observation(state, perception)
+        return self.send(self.decide(obs, alpha=rot.T @ self._alpha_world), state)

@@ -153,17 +153,20 @@ class Privileged:
         opening_dir: (3,) unit direction the handle centre moves in as the part opens (ground
             truth; the actor infers it from ArtIEst's alpha_mix, the vector to the joint axis).
         on_handle: both fingers touch the handle's geoms.
+        alpha: (3,) ground-truth articulation information at the current opening (what ArtIEst
+            estimates; read only by the diagnostic :class:`planner.policy.OracleAlphaPlanner`).
     """
 
     handle_centre: np.ndarray
     rotation: np.ndarray
     opening_dir: np.ndarray
     on_handle: bool
+    alpha: np.ndarray
 
 
 def privileged_view(obj: Articulated, data: mujoco.MjData, idx: JointIndex, contacts: GraspContacts) -> Privileged:
     """:class:`Privileged` from an object in MuJoCo."""
-    from planner.articulated import REVOLUTE, handle_center_now, motion_of
+    from planner.articulated import REVOLUTE, alpha_now, handle_center_now, motion_of
 
     rot, _ = motion_of(obj, data, idx)
     left, right, _ = contacts(data)
@@ -171,7 +174,7 @@ def privileged_view(obj: Articulated, data: mujoco.MjData, idx: JointIndex, cont
     axis = np.array(data.xaxis[idx.joint])
     v = np.cross(axis, centre - np.array(data.xanchor[idx.joint])) if obj.joint_type == REVOLUTE else axis
     v = obj.open_sign * v / max(float(np.linalg.norm(v)), 1e-9)
-    return Privileged(centre, rot, v, bool(left and right))
+    return Privileged(centre, rot, v, bool(left and right), alpha_now(obj, data, idx))
 
 
 def _wrap(a: float) -> float:

@@ -45,6 +45,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="sample the learned planner's actions from its Gaussian (seeded per episode) instead of the mean",
     )
+    p.add_argument(
+        "--oracle-alpha",
+        action="store_true",
+        help="diagnostic: feed the learned planner's actor the ground-truth alpha in place of ArtIEst's "
+        "(reads simulator facts; not deployable); artiest_err_* still measure ArtIEst",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -69,7 +75,7 @@ def _eval(args: argparse.Namespace) -> int:
     # One sample per step: intra-op threads only contend with MuJoCo (and with a second eval).
     torch.set_num_threads(1)
     from openheart.evaluation import EvalConfig, evaluate
-    from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
+    from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner, OracleAlphaPlanner
 
     if args.trunk_limits == "loose" and args.low_level != "ideal":
         raise SystemExit("--trunk-limits loose applies to --low-level ideal only")
@@ -84,8 +90,8 @@ def _eval(args: argparse.Namespace) -> int:
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
     )
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
-        if args.checkpoint is not None or args.stochastic:
-            raise SystemExit("--checkpoint and --stochastic apply to --planner learned only")
+        if args.checkpoint is not None or args.stochastic or args.oracle_alpha:
+            raise SystemExit("--checkpoint, --stochastic and --oracle-alpha apply to --planner learned only")
         from openheart.errors import ConfigError
         from planner.scripted import ScriptedPlanner
         from planner.teacher import FeedbackTeacher, TeacherConfig, with_overrides
@@ -115,11 +121,12 @@ def _eval(args: argparse.Namespace) -> int:
         limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
         # The training envelope (clip and slew of the base velocity) is the tight trunk's.
         envelope = not args.no_envelope and args.trunk_limits != "loose"
-        make = partial(
-            LearnedPlanner.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope
-        )
+        kind = OracleAlphaPlanner if args.oracle_alpha else LearnedPlanner
+        make = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
+        if args.oracle_alpha:
+            out["oracle_alpha"] = True
         out["envelope"] = envelope
         out["deterministic"] = deterministic
         out["checkpoint"] = _shown(ckpt)

@@ -1,0 +1,69 @@
+"""OracleAlphaPlanner (``openheart eval --oracle-alpha``): the actor sees the ground-truth alpha."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from openheart.evaluation import run_episode
+from planner.articulated import procedural_objects
+from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner, OracleAlphaPlanner
+from planner.rotations import quat_to_matrix
+
+
+def test_only_the_alpha_slice_of_the_actor_input_is_replaced() -> None:
+    model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
+    obs = torch.zeros(2, model.layout.dim)
+    alpha = torch.tensor([[0.0, 0.0, -1.0], [0.6, 0.8, 0.0]])
+    a0, art0, in0 = model.act(obs, deterministic=True)
+    a1, art1, in1 = model.act(obs, deterministic=True, alpha=alpha)
+    s = model.alpha_in_actor
+    assert torch.equal(in0[:, s], art0.alpha_mix)  # the slice is where alpha_mix goes
+    assert torch.equal(in1[:, s], alpha)
+    keep = torch.ones(in0.shape[-1], dtype=torch.bool)
+    keep[s] = False
+    assert torch.equal(in0[:, keep], in1[:, keep])
+    assert torch.equal(art0.alpha_mix, art1.alpha_mix)  # ArtIEst's own estimate is still reported
+    assert not torch.allclose(a0, a1)
+
+
+def test_the_oracle_feeds_the_true_alpha_in_the_base_frame(tmp_path: Path) -> None:
+    obj = procedural_objects("test", tmp_path)[0]
+    planner = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    seen: list[tuple[np.ndarray, np.ndarray]] = []
+    send = planner.send
+
+    def spy(action, state):  # type: ignore[no-untyped-def]
+        rot = quat_to_matrix(state.base_quat_xyzw)
+        # the object stays closed in 0.1 s: the true alpha is its closed-pose one
+        seen.append((planner.last_actor_in[planner.model.alpha_in_actor], rot.T @ obj.alpha_world))
+        return send(action, state)
+
+    planner.send = spy  # type: ignore[method-assign]
+    run_episode(obj, planner, "ideal", seed=0, episode_s=0.1)
+    assert len(seen) == 5
+    for fed, truth in seen:
+        np.testing.assert_allclose(fed, truth, atol=1e-5)
+    with pytest.raises(RuntimeError, match="see_privileged"):  # never used outside the simulator
+        fresh = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+        fresh.act(*_state_and_perception(obj))
+
+
+def _state_and_perception(obj):  # type: ignore[no-untyped-def]
+    from controllers.ideal import IdealTracker
+    from openheart.contracts import ObjectPerception
+
+    tr = IdealTracker(obj.xml_path)
+    tr.reset(np.array([-1.5, 0.3]), 0.4, np.random.default_rng(0))
+    s = tr.robot_state()
+    return s, ObjectPerception(obj.handle_corners_world, obj.panel_corners_world, s.base_pos_world, s.base_quat_xyzw)
+
+
+def test_the_eval_cli_refuses_the_oracle_for_fixed_planners() -> None:
+    from openheart.cli import main
+
+    with pytest.raises(SystemExit, match="--oracle-alpha apply to --planner learned only"):
+        main(["eval", "--planner", "teacher", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
