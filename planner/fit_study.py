@@ -112,11 +112,30 @@ def load_pool(run_dir: Path, rounds: list[int]) -> tuple[torch.Tensor, torch.Ten
     return cat["inputs"], cat["labels"], cat["weights"]
 
 
-def pull_mask(labels: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
-    """The feedback teacher's pull samples in a run made with the default ``--pull-weight 1``:
-    the label closes the gripper and the sample carries weight 1 (its close labels carry the
+def pull_mask(labels: torch.Tensor, weights: torch.Tensor, pull_weight: float = 1.0) -> torch.Tensor:
+    """The feedback teacher's pull samples in a run made with ``--pull-weight pull_weight``: the
+    label closes the gripper and the sample carries that weight (its close labels carry the
     grasp weight; walk and release labels open the gripper)."""
-    return (labels[:, 9] > 0) & (weights == 1.0)
+    return (labels[:, 9] > 0) & (weights == pull_weight)
+
+
+def run_pull_weight(run_dir: Path) -> float:
+    """The ``--pull-weight`` a DAgger run was made with (its ``dagger.json``; 1 where the report
+    predates the option), refused where its pull and close samples carry the same weight and so
+    cannot be told apart."""
+    f = run_dir / "dagger.json"
+    if not f.is_file():
+        raise ConfigError(f"{f} not found: not a planner.imitation run")
+    try:
+        report = json.loads(f.read_text())
+        pull, grasp = float(report.get("pull_weight", 1.0)), float(report.get("grasp_weight", 1.0))
+    except (json.JSONDecodeError, TypeError, ValueError, AttributeError) as e:
+        raise ConfigError(f"{f}: not a DAgger report ({e})") from e
+    if pull == grasp:
+        raise ConfigError(
+            f"{run_dir}: pull and close samples both carry weight {pull}; the pull samples can't be told apart"
+        )
+    return pull
 
 
 def pull_metrics(
@@ -126,6 +145,7 @@ def pull_metrics(
     labels: torch.Tensor,
     weights: torch.Tensor,
     min_lead_m: float = 0.04,
+    pull_weight: float = 1.0,
 ) -> dict[str, float]:
     """How ``actor`` pulls on the pull samples (:func:`pull_mask`) whose label leads the measured
     EE by more than ``min_lead_m`` (the pull proper, not its first steps): median label lead,
@@ -139,9 +159,9 @@ def pull_metrics(
     target = base + labels[:, 0:3].clamp(-1, 1) * scale
     fitted = base + pred[:, 0:3].clamp(-1, 1) * scale
     lead = target - ee
-    m = pull_mask(labels, weights) & (lead.norm(dim=1) > min_lead_m)
+    m = pull_mask(labels, weights, pull_weight) & (lead.norm(dim=1) > min_lead_m)
     if not bool(m.any()):
-        raise ConfigError("the evaluation round has no pull samples (a feedback-teacher run with --pull-weight 1?)")
+        raise ConfigError(f"the evaluation round has no pull samples at weight {pull_weight} (a feedback-teacher run?)")
     u = lead[m] / lead[m].norm(dim=1, keepdim=True)
     return {
         "pull_samples": int(m.sum()),
@@ -163,8 +183,10 @@ def study(
     eval_round: int | None = None,
 ) -> list[dict[str, object]]:
     x, y, w = load_pool(run_dir, rounds)
-    if any(s.pull_weight is not None for s in settings) and not bool(pull_mask(y, w).any()):
-        raise ConfigError(f"{run_dir}: no pull samples to reweight (:pWEIGHT needs a run made with --pull-weight 1)")
+    needs_pull = eval_round is not None or any(s.pull_weight is not None for s in settings)
+    pw = run_pull_weight(run_dir) if needs_pull else 1.0
+    if any(s.pull_weight is not None for s in settings) and not bool(pull_mask(y, w, pw).any()):
+        raise ConfigError(f"{run_dir}: no pull samples to reweight (a feedback-teacher run?)")
     held = None if eval_round is None else load_pool(run_dir, [eval_round])
     out: list[dict[str, object]] = []
     for s in settings:
@@ -175,7 +197,7 @@ def study(
         actor = model.actor
         t0 = time.time()
         b = batch if s.batch is None else s.batch
-        ws = w if s.pull_weight is None else torch.where(pull_mask(y, w), torch.tensor(s.pull_weight), w)
+        ws = w if s.pull_weight is None else torch.where(pull_mask(y, w, pw), torch.tensor(s.pull_weight), w)
         fit = fit_actor(actor, x, y, s.epochs, s.lr, seed, b, ws, cosine=s.cosine, warmup=s.warmup)
         row: dict[str, object] = {
             "epochs": s.epochs,
@@ -192,7 +214,7 @@ def study(
             row |= {
                 "eval_round": eval_round,
                 "eval_loss": pool_loss(actor, *held),
-                **pull_metrics(actor, model.normalizer, *held),
+                **pull_metrics(actor, model.normalizer, *held, pull_weight=pw),
             }
         row["wall_s"] = round(time.time() - t0, 1)
         print(json.dumps(row), flush=True)

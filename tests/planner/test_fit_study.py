@@ -11,11 +11,16 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
-from planner.fit_study import FitSetting, main, pull_mask, pull_metrics
+from planner.fit_study import FitSetting, main, pull_mask, pull_metrics, run_pull_weight
 from planner.networks import EmpiricalNormalizer
 from planner.policy import LearnedPlanner
 
 STAGE6 = Path(__file__).resolve().parents[2] / "planner" / "checkpoints" / "stage6" / "planner.pt"
+
+
+def _report(run_dir: Path, grasp_weight: float = 5.0, **extra: float) -> None:
+    """The dagger.json a planner.imitation run leaves (only the keys fit_study reads)."""
+    (run_dir / "dagger.json").write_text(json.dumps({"grasp_weight": grasp_weight, **extra, "rounds": []}))
 
 
 def test_fit_setting_parse() -> None:
@@ -42,6 +47,7 @@ def test_settings_are_fitted_to_the_saved_pool(tmp_path: Path, capsys: pytest.Ca
         x = rng.normal(size=(600, n_in)).astype(np.float32)
         y = np.tanh(x @ m).astype(np.float32)
         np.savez(tmp_path / f"round_{k}" / "data.npz", inputs=x, labels=y, weights=np.ones(600, np.float32))
+    _report(tmp_path)
     main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "2", "--settings", "1:1e-3", "30:3e-3:cos",
           "30:3e-3:cos:b128", "1:1e-3:p3", "1:1e-3:a32", "--batch", "256", "--eval-round", "2"])  # fmt: skip
     rows = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
@@ -140,5 +146,24 @@ def test_a_pull_weight_without_pull_samples_is_refused(tmp_path: Path) -> None:
     y[:, 9] = -1.0  # the gripper open throughout: nothing to reweight
     x = np.zeros((50, n_in), np.float32)
     np.savez(tmp_path / "round_1" / "data.npz", inputs=x, labels=y, weights=np.ones(50, np.float32))
+    with pytest.raises(ConfigError, match=r"dagger\.json not found"):
+        main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3:p5"])
+    _report(tmp_path)
     with pytest.raises(ConfigError, match="no pull samples"):
         main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3:p5"])
+
+
+def test_the_pull_samples_are_read_at_the_runs_pull_weight(tmp_path: Path) -> None:
+    y = torch.tensor([[0.0] * 9 + [1.0]] * 3 + [[0.0] * 9 + [-1.0]])
+    w = torch.tensor([3.0, 5.0, 1.0, 3.0])  # pull, close, (another weight), open
+    _report(tmp_path, pull_weight=3.0)
+    assert run_pull_weight(tmp_path) == 3.0
+    assert pull_mask(y, w, run_pull_weight(tmp_path)).tolist() == [True, False, False, False]
+    _report(tmp_path)  # a report from before --pull-weight: weight 1
+    assert run_pull_weight(tmp_path) == 1.0
+    _report(tmp_path, pull_weight=5.0)  # as the close samples: they can't be told apart
+    with pytest.raises(ConfigError, match="can't be told apart"):
+        run_pull_weight(tmp_path)
+    (tmp_path / "dagger.json").write_text("[1, 2]")
+    with pytest.raises(ConfigError, match="not a DAgger report"):
+        run_pull_weight(tmp_path)
