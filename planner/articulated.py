@@ -263,7 +263,7 @@ def from_catalogue(obj: object) -> Articulated:
     jtype = str(_get(joint, "type", "joint_type", "kind")).lower()
     jtype = REVOLUTE if jtype in ("revolute", "hinge") else PRISMATIC
     lo, hi = (float(x) for x in _get(joint, "limits", "range", "joint_range"))  # type: ignore[attr-defined]
-    closed = float(_get(joint, "closed")) if hasattr(joint, "closed") else lo
+    closed = float(_get(joint, "closed")) if hasattr(joint, "closed") else lo  # type: ignore[arg-type]
     return Articulated(
         name=str(_get(obj, "name")),
         xml_path=Path(str(_get(obj, "xml_path"))),
@@ -289,7 +289,7 @@ def list_objects(split: str) -> list[Articulated]:
         return procedural_objects(split)
     try:
         infos = catalogue.list_objects(split)
-        return [from_catalogue(catalogue.load_object(getattr(i, "name", i))) for i in infos]
+        return [from_catalogue(catalogue.load_object(i.name)) for i in infos]
     except (ObjectFileError, AttributeError, TypeError, KeyError):
         return procedural_objects(split)
 

@@ -445,15 +445,17 @@ class BatchEnv:
             e.step_count = int(e.rng.integers(0, e.cfg.max_steps))
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[dict]]:
-        obs, rew, done, tout, eps = [], [], [], [], []
+        obs, rew, done, tout = [], [], [], []
+        eps: list[dict] = []
         for e, a in zip(self.envs, actions):
             o, r, d, t, info = e.step(a)
             obs.append(o)
             rew.append(r)
             done.append(d)
             tout.append(t)
-            if "episode" in info:
-                eps.append(info["episode"])
+            episode = info.get("episode")
+            if isinstance(episode, dict):
+                eps.append(episode)
         return np.stack(obs), np.array(rew, np.float32), np.array(done), np.array(tout), eps
 
 

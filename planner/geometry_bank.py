@@ -22,7 +22,7 @@ def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarr
     from assets.build import build
     from assets.sampling import cycled_type, sample_object
 
-    out = []
+    out: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
     k = 0
     while len(out) < n:
         joint_type, direction, handle = cycled_type(k)

@@ -75,6 +75,10 @@ class MeanOfActors(nn.Module):
 class EmpiricalNormalizer(nn.Module):
     """Running mean / std of the flat observation (as rsl_rl's), frozen in eval mode."""
 
+    mean: torch.Tensor
+    var: torch.Tensor
+    count: torch.Tensor
+
     def __init__(self, dim: int, eps: float = 1e-2) -> None:
         super().__init__()
         self.register_buffer("mean", torch.zeros(dim))

@@ -92,6 +92,7 @@ def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
     plt = _pyplot()
     rounds = json.loads(report.read_text())["rounds"]
     base = json.loads(baseline.read_text())["rounds"] if baseline is not None else []
+    base_name = baseline.stem if baseline is not None else ""
     k = [r["round"] for r in rounds]
     fig, (a, b) = plt.subplots(1, 2, figsize=(9.0, 3.6))
     for key, label in (
@@ -104,7 +105,7 @@ def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
             a.plot(*zip(*pts), marker="o", label=label)
     base_pts = [(r["round"], r["student_success"]) for r in base if r.get("student_success") is not None]
     if base_pts:
-        a.plot(*zip(*base_pts), "k--", marker=".", label=f"student drives, {baseline.stem}")
+        a.plot(*zip(*base_pts), "k--", marker=".", label=f"student drives, {base_name}")
     a.set_ylim(0.0, 1.0)
     _label(a, "success of the round's episodes", "DAgger round (student: the previous round's fit)")
     b.plot(k, [r["loss_val"] for r in rounds], marker="o", label="held-out")
@@ -115,7 +116,7 @@ def plot_dagger(report: Path, out: Path, baseline: Path | None = None) -> None:
             [r["loss_val"] for r in base],
             "k--",
             marker=".",
-            label=f"held-out, {baseline.stem}",
+            label=f"held-out, {base_name}",
         )
     _label(b, "fitting loss (MSE per action dimension)", "DAgger round")
     _save(fig, out)

@@ -7,6 +7,7 @@ Workers are started with ``spawn`` so no torch state is forked.
 from __future__ import annotations
 
 import multiprocessing as mp
+from collections.abc import Callable
 from multiprocessing.connection import Connection
 
 import numpy as np
@@ -71,7 +72,7 @@ class VecEnv:
 
     def _call(self, cmd: str, args: list[object] | None = None) -> list:
         if self._local is not None:
-            fn = {"step": self._local.step, "reset": self._local.reset}
+            fn: dict[str, Callable[..., object]] = {"step": self._local.step, "reset": self._local.reset}
             if cmd == "curriculum":
                 self._local.set_curriculum(args[0])  # type: ignore[index,arg-type]
                 return [None]
