@@ -59,9 +59,10 @@ class ModelConfig:
 class MeanOfActors(nn.Module):
     """Several actor MLPs on one input; the action mean is their average.
 
-    An ensemble of students of one DAgger run (:mod:`planner.ensemble`): averaging the outputs
-    of policies fitted to the same labels cancels part of each one's fitting error, where
-    averaging their weights (:mod:`planner.average`) does not give a policy at all.
+    An ensemble of students of one DAgger run (:mod:`planner.ensemble`). Averaging the outputs
+    of policies fitted to the same labels is meant to cancel part of each one's fitting error;
+    averaging their weights (:mod:`planner.average`) does not give a policy at all. On stage
+    14's rounds 10-12 it did not beat the last round (docs/planner.md, "Stage 19").
     """
 
     def __init__(self, members: list[nn.Module]) -> None:
