@@ -15,6 +15,7 @@ import argparse
 import json
 import pickle
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import torch
@@ -70,13 +71,21 @@ def average_students(srcs: list[Path], dst: Path) -> dict[str, object]:
     }
 
 
-def main(argv: list[str] | None = None) -> None:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+def students_cli(
+    combine: Callable[[list[Path], Path], dict[str, object]], doc: str, argv: list[str] | None = None
+) -> None:
+    """``STUDENT.pt ... OUT.pt`` on the command line: ``combine`` the students into ``OUT.pt``
+    and print its report (the CLI of this module and of :mod:`planner.ensemble`)."""
+    p = argparse.ArgumentParser(description=doc.split("\n\n")[0])
     p.add_argument("students", type=Path, nargs="+", help="student.pt files of one DAgger run, then the output path")
     a = p.parse_args(argv)
     if len(a.students) < 3:
         p.error("give two or more students and the output path")
-    print(json.dumps(average_students(a.students[:-1], a.students[-1])))
+    print(json.dumps(combine(a.students[:-1], a.students[-1])))
+
+
+def main(argv: list[str] | None = None) -> None:
+    students_cli(average_students, __doc__, argv)
 
 
 if __name__ == "__main__":

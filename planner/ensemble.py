@@ -12,15 +12,13 @@ averages weights, the members stay the policies they were fitted as.
 
 from __future__ import annotations
 
-import argparse
 import dataclasses
-import json
 from pathlib import Path
 
 import torch
 
 from openheart.errors import ConfigError
-from planner.average import ACTOR_PREFIX, load_students
+from planner.average import ACTOR_PREFIX, load_students, students_cli
 from planner.config import load_config, save_config
 
 MEMBER_PREFIX = ACTOR_PREFIX + "members."
@@ -47,12 +45,7 @@ def ensemble_students(srcs: list[Path], dst: Path) -> dict[str, object]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("students", type=Path, nargs="+", help="student.pt files of one DAgger run, then the output path")
-    a = p.parse_args(argv)
-    if len(a.students) < 3:
-        p.error("give two or more students and the output path")
-    print(json.dumps(ensemble_students(a.students[:-1], a.students[-1])))
+    students_cli(ensemble_students, __doc__, argv)
 
 
 if __name__ == "__main__":

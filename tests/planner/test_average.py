@@ -4,32 +4,28 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
 import torch
 
 from openheart.errors import ConfigError
 from planner.average import average_students, main
-from planner.imitation import save_student
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
-
-def _students(tmp_path: Path, n: int) -> list[Path]:
-    cfg = Path(DEFAULT_CHECKPOINT).parent / "config.json"
-    out = []
-    for k in range(n):
-        model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
-        with torch.no_grad():
-            for p in model.actor.parameters():
-                p.fill_(float(k))  # student k: every actor weight k
-        dst = tmp_path / f"round_{k}" / "student.pt"
-        save_student(model, cfg, dst)
-        out.append(dst)
-    return out
+if TYPE_CHECKING:
+    from conftest import StudentFactory
 
 
-def test_the_actor_is_averaged_and_the_rest_kept(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    srcs = _students(tmp_path, 3)
+def _fill(model: torch.nn.Module, k: int) -> None:
+    for p in model.actor.parameters():
+        p.fill_(float(k))  # student k: every actor weight k
+
+
+def test_the_actor_is_averaged_and_the_rest_kept(
+    tmp_path: Path, make_students: StudentFactory, capsys: pytest.CaptureFixture[str]
+) -> None:
+    srcs = make_students(3, _fill)
     dst = tmp_path / "swa" / "student.pt"
     main([*map(str, srcs), str(dst)])
     assert json.loads(capsys.readouterr().out)["dst"] == str(dst)
@@ -42,8 +38,8 @@ def test_the_actor_is_averaged_and_the_rest_kept(tmp_path: Path, capsys: pytest.
             assert torch.equal(v, w), k
 
 
-def test_students_that_differ_beyond_the_actor_are_refused(tmp_path: Path) -> None:
-    srcs = _students(tmp_path, 2)
+def test_students_that_differ_beyond_the_actor_are_refused(tmp_path: Path, make_students: StudentFactory) -> None:
+    srcs = make_students(2, _fill)
     with pytest.raises(ConfigError, match="two or more"):
         average_students(srcs[:1], tmp_path / "out.pt")
     with pytest.raises(ConfigError, match="not found"):

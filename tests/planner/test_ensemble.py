@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
 import torch
@@ -11,28 +12,23 @@ import torch
 from openheart.errors import ConfigError
 from planner.config import load_config
 from planner.ensemble import ensemble_students, main
-from planner.imitation import save_student
-from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+from planner.policy import LearnedPlanner
+
+if TYPE_CHECKING:
+    from conftest import StudentFactory
 
 
-def _students(tmp_path: Path, n: int) -> list[Path]:
-    """``n`` copies of the committed planner, actor k's output layer scaled by k + 1."""
-    cfg = Path(DEFAULT_CHECKPOINT).parent / "config.json"
-    out = []
-    for k in range(n):
-        model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
-        with torch.no_grad():
-            last = model.actor[-1]
-            last.weight.mul_(k + 1.0)
-            last.bias.mul_(k + 1.0)
-        dst = tmp_path / f"round_{k}" / "student.pt"
-        save_student(model, cfg, dst)
-        out.append(dst)
-    return out
+def _scale_output(model: torch.nn.Module, k: int) -> None:
+    """Actor k's output layer scaled by k + 1."""
+    last = model.actor[-1]
+    last.weight.mul_(k + 1.0)
+    last.bias.mul_(k + 1.0)
 
 
-def test_the_ensemble_commands_the_mean_of_its_members(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    srcs = _students(tmp_path, 3)
+def test_the_ensemble_commands_the_mean_of_its_members(
+    tmp_path: Path, make_students: StudentFactory, capsys: pytest.CaptureFixture[str]
+) -> None:
+    srcs = make_students(3, _scale_output)
     dst = tmp_path / "ens" / "student.pt"
     main([*map(str, srcs), str(dst)])
     assert json.loads(capsys.readouterr().out)["actor_members"] == 3
@@ -51,8 +47,10 @@ def test_the_ensemble_commands_the_mean_of_its_members(tmp_path: Path, capsys: p
             assert torch.equal(v, ens.state_dict()[k]), k
 
 
-def test_an_ensemble_of_ensembles_and_mismatched_students_are_refused(tmp_path: Path) -> None:
-    srcs = _students(tmp_path, 2)
+def test_an_ensemble_of_ensembles_and_mismatched_students_are_refused(
+    tmp_path: Path, make_students: StudentFactory
+) -> None:
+    srcs = make_students(2, _scale_output)
     ens = tmp_path / "ens" / "student.pt"
     ensemble_students(srcs, ens)
     with pytest.raises(ConfigError, match="two or more"):

@@ -47,9 +47,11 @@ def test_the_oracle_feeds_the_true_alpha_in_the_base_frame(tmp_path: Path) -> No
     assert len(seen) == 5
     for fed, truth in seen:
         np.testing.assert_allclose(fed, truth, atol=1e-5)
+    fresh = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    state, perception = _state_and_perception(obj)
+    fresh.reset(state, perception, seed=0)
     with pytest.raises(RuntimeError, match="see_privileged"):  # never used outside the simulator
-        fresh = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
-        fresh.act(*_state_and_perception(obj))
+        fresh.act(state, perception)
 
 
 def _state_and_perception(obj):  # type: ignore[no-untyped-def]
