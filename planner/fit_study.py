@@ -11,8 +11,10 @@ A setting is ``EPOCHS:LR``, optionally followed by ``:cos`` (cosine annealing to
 ``:bBATCH`` (its own mini-batch size instead of ``--batch``) and ``:wWARMUP`` (a linear warm-up
 over that fraction of the steps) and ``:pWEIGHT`` (the fitting weight of the pull samples,
 :func:`pull_mask`) and ``:aH1-H2-...`` (a freshly initialised actor with these hidden widths
-instead of the initial one), e.g. ``10:1e-2:cos:b256:w0.05``, ``20:5e-3:cos:b512:p5`` or
-``20:5e-3:cos:a512-256-128``.
+instead of the initial one) and ``:hK1-K2-...`` (history taps: the actor, freshly initialised,
+also sees the change of the proprioception part of its input over K steps of the same episode,
+rebuilt from the saved samples; :func:`history_taps`), e.g. ``10:1e-2:cos:b256:w0.05``,
+``20:5e-3:cos:b512:p5``, ``20:5e-3:cos:a512-256-128`` or ``20:5e-3:cos:h5-12-24``.
 
 With ``--eval-round K`` each row also reports how the fitted actor pulls on round K's samples
 (:func:`pull_metrics`; hold K out of ``--rounds`` for a held-out figure): the median lead of the
@@ -42,9 +44,10 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
+from planner.config import load_config
 from planner.imitation import fit_actor, pool_loss
 from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer, mlp
-from planner.observations import ACTION_DIM, EE_POS_SCALE_M
+from planner.observations import ACTION_DIM, EE_POS_SCALE_M, HISTORY_LEN, PROPRIO_DIM
 from planner.policy import LearnedPlanner
 
 #: The measured EE position (heading frame) inside the actor's input, which starts with the
@@ -61,6 +64,7 @@ class FitSetting:
     warmup: float = 0.0
     pull_weight: float | None = None  # None: the weights as saved
     actor_hidden: tuple[int, ...] | None = None  # None: the initial actor, warm
+    history_lags: tuple[int, ...] = ()  # history taps (a fresh actor)
 
     @classmethod
     def parse(cls, text: str) -> FitSetting:
@@ -70,6 +74,7 @@ class FitSetting:
                 raise ValueError(text)
             cosine, batch, warmup, pull = False, None, None, None
             hidden: tuple[int, ...] | None = None
+            lags: tuple[int, ...] | None = None
             for extra in parts[2:]:
                 if extra == "cos" and not cosine:
                     cosine = True
@@ -81,23 +86,59 @@ class FitSetting:
                     pull = float(extra[1:])
                 elif extra.startswith("a") and hidden is None:
                     hidden = tuple(int(h) for h in extra[1:].split("-"))
+                elif extra.startswith("h") and lags is None:
+                    lags = tuple(int(k) for k in extra[1:].split("-"))
                 else:
                     raise ValueError(text)
-            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull, hidden)
+            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull, hidden, lags or ())
         except ValueError as e:
             raise ConfigError(
-                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...], "
+                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...], "
                 "e.g. 20:1e-2:cos or 10:1e-2:cos:b256:w0.05"
             ) from e
         bad_pull = s.pull_weight is not None and not s.pull_weight > 0
         bad_hidden = s.actor_hidden is not None and min(s.actor_hidden) < 1
         bad_batch = s.batch is not None and s.batch < 1
-        if s.epochs < 1 or not s.lr > 0 or bad_batch or not 0 <= s.warmup < 1 or bad_pull or bad_hidden:
+        bad_lags = any(not 1 <= k < HISTORY_LEN for k in s.history_lags)
+        bad = s.epochs < 1 or not s.lr > 0 or bad_batch or not 0 <= s.warmup < 1 or bad_pull or bad_hidden or bad_lags
+        if bad:
             raise ConfigError(
-                f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1, warmup in [0, 1), pull weight > 0 "
-                "and hidden widths >= 1"
+                f"fit setting {text!r}: epochs >= 1, lr > 0, batch >= 1, warmup in [0, 1), pull weight > 0, "
+                f"hidden widths >= 1 and lags in [1, {HISTORY_LEN - 1}]"
             )
         return s
+
+
+def episode_lengths(run_dir: Path, rounds: list[int], episode_steps: int) -> np.ndarray:
+    """The length of every episode in the pool of ``rounds``, in order: saved with the samples
+    (``episode_lengths``), or for a run saved before that, ``episode_steps`` each where every
+    round's samples divide into such episodes (tracker rounds run their whole 15 s)."""
+    out = []
+    for k in rounds:
+        with np.load(run_dir / f"round_{k}" / "data.npz") as z:
+            if "episode_lengths" in z.files:
+                out.append(z["episode_lengths"])
+                continue
+            n = len(z["labels"])
+        if n % episode_steps:
+            raise ConfigError(
+                f"round {k}: {n} samples, not whole episodes of {episode_steps} steps, and no episode lengths saved"
+            )
+        out.append(np.full(n // episode_steps, episode_steps))
+    return np.concatenate(out)
+
+
+def history_taps(inputs: torch.Tensor, lengths: np.ndarray, lags: tuple[int, ...]) -> torch.Tensor:
+    """``inputs`` with, for each lag K, the change of their proprioception part (the first
+    ``PROPRIO_DIM`` columns) over K steps of the same episode appended; within K steps of an
+    episode's start the change is from its first step, as the history is filled with it."""
+    if int(lengths.sum()) != len(inputs):
+        raise ConfigError(f"episode lengths sum to {int(lengths.sum())}, the pool has {len(inputs)} samples")
+    pro = inputs[:, :PROPRIO_DIM]
+    start = torch.from_numpy(np.repeat(np.cumsum(lengths) - lengths, lengths))
+    idx = torch.arange(len(inputs))
+    taps = [pro - pro[torch.maximum(idx - k, start)] for k in lags]
+    return torch.cat([inputs, *taps], 1)
 
 
 def load_pool(run_dir: Path, rounds: list[int]) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
@@ -192,13 +233,21 @@ def study(
     for s in settings:
         torch.manual_seed(seed)
         model = LearnedPlanner.from_checkpoint(init).model
-        if s.actor_hidden is not None:
-            model.actor = mlp(model.actor_dim, s.actor_hidden, ACTION_DIM)
+        xs, held_s = x, held
+        if s.history_lags:
+            steps = round(model_episode_s(init) / LearnedPlanner.control_dt_s)
+            xs = history_taps(x, episode_lengths(run_dir, rounds, steps), s.history_lags)
+            if held is not None and eval_round is not None:
+                tapped = history_taps(held[0], episode_lengths(run_dir, [eval_round], steps), s.history_lags)
+                held_s = (tapped, held[1], held[2])
+        if s.actor_hidden is not None or s.history_lags:
+            hidden = model.cfg.actor_hidden if s.actor_hidden is None else s.actor_hidden
+            model.actor = mlp(xs.shape[1], hidden, ACTION_DIM)
         actor = model.actor
         t0 = time.time()
         b = batch if s.batch is None else s.batch
         ws = w if s.pull_weight is None else torch.where(pull_mask(y, w, pw), torch.tensor(s.pull_weight), w)
-        fit = fit_actor(actor, x, y, s.epochs, s.lr, seed, b, ws, cosine=s.cosine, warmup=s.warmup)
+        fit = fit_actor(actor, xs, y, s.epochs, s.lr, seed, b, ws, cosine=s.cosine, warmup=s.warmup)
         row: dict[str, object] = {
             "epochs": s.epochs,
             "lr": s.lr,
@@ -207,19 +256,25 @@ def study(
             "batch": b,
             "pull_weight": s.pull_weight,
             "actor_hidden": None if s.actor_hidden is None else list(s.actor_hidden),
+            "history_lags": list(s.history_lags),
             "samples": len(x),
             **fit,
         }
-        if held is not None:
+        if held_s is not None:
             row |= {
                 "eval_round": eval_round,
-                "eval_loss": pool_loss(actor, *held),
-                **pull_metrics(actor, model.normalizer, *held, pull_weight=pw),
+                "eval_loss": pool_loss(actor, *held_s),
+                **pull_metrics(actor, model.normalizer, *held_s, pull_weight=pw),
             }
         row["wall_s"] = round(time.time() - t0, 1)
         print(json.dumps(row), flush=True)
         out.append(row)
     return out
+
+
+def model_episode_s(init: Path) -> float:
+    """The episode length [s] of the training config beside ``init``."""
+    return float(load_config(init.parent / "config.json").env.episode_s)
 
 
 def check_fits(run_dir: Path, rounds: list[int]) -> list[dict[str, object]]:
@@ -254,7 +309,10 @@ def main(argv: list[str] | None = None) -> None:
     p.add_argument("--init", type=Path, default=Path("planner/checkpoints/stage6/planner.pt"))
     p.add_argument("--rounds", type=int, nargs="+", required=True)
     p.add_argument(
-        "--settings", nargs="+", default=[], help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...]"
+        "--settings",
+        nargs="+",
+        default=[],
+        help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...]",
     )
     p.add_argument("--batch", type=int, default=1024, help="mini-batch size of settings without :bBATCH")
     p.add_argument("--seed", type=int, default=0)

@@ -60,7 +60,7 @@ import math
 import multiprocessing as mp
 import shutil
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -69,6 +69,8 @@ import torch
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
+from planner.config import save_config
+from planner.networks import with_history_taps
 from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
@@ -465,6 +467,19 @@ def _rate(ds: list[EpisodeData], key: str) -> float | None:
     return float(np.mean([getattr(d, key) for d in ds])) if ds else None
 
 
+def with_history_lags(student: LearnedPlanner, lags: tuple[int, ...], config_json: Path) -> LearnedPlanner:
+    """``student`` with history taps ``lags`` added to its actor (acting as before until refitted),
+    its config written to ``config_json``."""
+    try:
+        model = with_history_taps(student.model, tuple(lags))
+    except ValueError as e:
+        raise ConfigError(f"--actor-history-lags {' '.join(map(str, lags))}: {e}") from e
+    cfg = replace(student.cfg, model=model.cfg)
+    config_json.parent.mkdir(parents=True, exist_ok=True)
+    save_config(cfg, config_json)
+    return LearnedPlanner(model, cfg, student.deterministic)
+
+
 def save_student(model: torch.nn.Module, config_json: Path, dst: Path) -> None:
     dst.parent.mkdir(parents=True, exist_ok=True)
     torch.save({"model": model.state_dict(), "iteration": 0}, dst)
@@ -478,6 +493,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "reject_worse_fits": False,
     "keep_optimizer": False,
     "teacher_set": [],
+    "actor_history_lags": [],
 }
 
 
@@ -543,6 +559,7 @@ def run(
     teacher_set: tuple[str, ...] = (),
     keep_optimizer: bool = False,
     resume: bool = False,
+    history_lags: tuple[int, ...] = (),
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -558,7 +575,11 @@ def run(
     With ``resume``, a run stopped after round K (``out_dir/dagger.json``, made with the same
     settings and ``save_data``) goes on from round K + 1 of ``rounds``: the pool is read back from
     the saved samples, the student is round K's, and the wall-clock (and ``max_wall_s``) counts on
-    from the stopped run's (:func:`load_for_resume`)."""
+    from the stopped run's (:func:`load_for_resume`).
+
+    With ``history_lags``, the student's actor also sees the change of its proprioception over
+    those lags (:func:`planner.networks.with_history_taps`; the first round's student acts as
+    ``init``'s), and the run's config, ``out_dir/round_0/config.json``, records them."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     if resume and keep_optimizer:
@@ -584,7 +605,10 @@ def run(
         "max_fit_steps": max_fit_steps,
         "cosine": cosine,
         "fresh_objects": fresh_objects,
+        "actor_history_lags": list(history_lags),
     }
+    if history_lags:
+        config_json = out_dir / "round_0" / "config.json"
     last_round_s = 0.0
     if resume:
         report, (pool_x, pool_y, pool_w) = load_for_resume(out_dir, settings, rounds)
@@ -599,6 +623,8 @@ def run(
     else:
         report = {**settings, "max_wall_s": max_wall_s, "rounds": []}
         student = LearnedPlanner.from_checkpoint(init)
+        if history_lags:
+            student = with_history_lags(student, history_lags, config_json)
         ckpt = out_dir / "round_0" / "student.pt"
         save_student(student.model, config_json, ckpt)
     model = student.model
@@ -648,6 +674,7 @@ def run(
                 inputs=np.concatenate([d.inputs for d in data]),
                 labels=np.concatenate([d.labels for d in data]),
                 weights=np.concatenate([d.weights for d in data]),
+                episode_lengths=np.array([len(d.labels) for d in data]),
             )
 
         by_expert = [d for d in data if d.expert_drives]
@@ -730,6 +757,15 @@ def main(argv: list[str] | None = None) -> None:
         action="store_true",
         help="fit every round with one Adam, its moment estimates carried over (default: a fresh Adam per round)",
     )
+    p.add_argument(
+        "--actor-history-lags",
+        type=int,
+        nargs="+",
+        default=[],
+        metavar="K",
+        help="the actor also sees the change of its proprioception over the last K steps, for each K "
+        "(ModelConfig.actor_history_lags; default: none, the paper's input)",
+    )
     p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
     p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
     p.add_argument(
@@ -777,6 +813,7 @@ def main(argv: list[str] | None = None) -> None:
         tuple(a.teacher_set),
         a.keep_optimizer,
         a.resume,
+        tuple(a.actor_history_lags),
     )
 
 

@@ -9,13 +9,14 @@
   ``gamma = sigmoid(f_gate(z, alpha_ext, alpha_prop))``,
   ``alpha_mix = (1 - gamma) alpha_ext + gamma alpha_prop``;
   variants: ``"mono"`` (one estimator on all inputs), ``"ext_only"`` (no proprioceptive estimator);
-* actor input: proprio, z, SAFE handle, alpha_mix, EE-to-handle vector, heading;
+* actor input: proprio, z, SAFE handle, alpha_mix, EE-to-handle vector, heading, and with
+  ``ModelConfig.actor_history_lags`` the change of the proprioception over those lags;
 * critic input: the actor's plus the privileged group.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import torch
 from torch import nn
@@ -52,6 +53,10 @@ class ModelConfig:
     #: Actor MLPs whose action means are averaged (:class:`MeanOfActors`); 1: a single actor.
     actor_members: int = 1
     critic_hidden: tuple[int, ...] = (256, 128, 64)
+    #: History taps of the actor: for each lag k (in 50 Hz steps), the change of every
+    #: proprioception channel over the last k steps, appended to the actor's input. Empty (the
+    #: default): the actor sees the history only through the beta-VAE's latent, as the paper.
+    actor_history_lags: tuple[int, ...] = ()
     init_std: float = 0.6
     extra: dict[str, float] = field(default_factory=dict)
 
@@ -199,7 +204,12 @@ class PlannerModel(nn.Module):
         self.normalizer = EmpiricalNormalizer(layout.dim)
         self.vae = HistoryVAE(cfg)
         self.artiest = ArtIEst(cfg, layout.safe_dim)
-        self.actor_dim = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
+        bad = [k for k in cfg.actor_history_lags if not 1 <= k < HISTORY_LEN]
+        if bad:
+            raise ValueError(f"actor_history_lags must lie in [1, {HISTORY_LEN - 1}] steps, got {bad}")
+        #: The actor's input without the history taps (they come last).
+        self.actor_base_dim = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
+        self.actor_dim = self.actor_base_dim + len(cfg.actor_history_lags) * PROPRIO_DIM
         self.critic_dim = self.actor_dim + PRIVILEGED_DIM + 1
         if cfg.actor_members < 1:
             raise ValueError(f"actor_members must be >= 1, got {cfg.actor_members}")
@@ -223,10 +233,25 @@ class PlannerModel(nn.Module):
         ee_pose = g["proprio"][..., EE_POSE_IN_PROPRIO]
         art = self.artiest(g["proprio"], mu.detach(), safe, g["orientation"], ee_pose)
         actor_in = torch.cat(
-            [g["proprio"], mu.detach(), g["safe_handle"], art.alpha_mix.detach(), g["ee_to_handle"], g["heading"]], -1
+            [
+                g["proprio"],
+                mu.detach(),
+                g["safe_handle"],
+                art.alpha_mix.detach(),
+                g["ee_to_handle"],
+                g["heading"],
+                *self.history_taps(g["history"]),
+            ],
+            -1,
         )
         critic_in = torch.cat([actor_in, g["privileged"], g["contact"]], -1)
         return actor_in, critic_in, art, g
+
+    def history_taps(self, history: torch.Tensor) -> list[torch.Tensor]:
+        """For each of ``actor_history_lags`` k, the newest normalised proprioception less the one
+        k steps before it (the history is oldest first and ends with the current step)."""
+        h = history.reshape(*history.shape[:-1], HISTORY_LEN, PROPRIO_DIM)
+        return [h[..., -1, :] - h[..., -1 - k, :] for k in self.cfg.actor_history_lags]
 
     def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:
         mean = self.actor(actor_in)
@@ -261,3 +286,22 @@ class PlannerModel(nn.Module):
             return dist.sample(), art, actor_in
         noise = torch.randn(dist.mean.shape, generator=generator, dtype=dist.mean.dtype)
         return dist.mean + dist.stddev * noise, art, actor_in
+
+
+def with_history_taps(model: PlannerModel, lags: tuple[int, ...]) -> PlannerModel:
+    """A copy of ``model`` whose actor also sees the history taps ``lags``
+    (:attr:`ModelConfig.actor_history_lags`) and acts exactly as ``model`` does until it is
+    refitted: the new input columns of the actor's and the critic's first layers start at zero.
+    Everything else (normaliser, VAE, ArtIEst, the other weights) is ``model``'s."""
+    if model.cfg.actor_history_lags:
+        raise ValueError(f"the model already has history taps {model.cfg.actor_history_lags}")
+    if model.cfg.actor_members != 1:
+        raise ValueError("history taps are added to a single actor, not to an ensemble")
+    out = PlannerModel(replace(model.cfg, actor_history_lags=tuple(lags)), model.layout)
+    state = model.state_dict()
+    at = model.actor_base_dim
+    for key, new_dim in (("actor.0.weight", out.actor_dim), ("critic.0.weight", out.critic_dim)):
+        w = state[key]
+        state[key] = torch.cat([w[:, :at], w.new_zeros(w.shape[0], new_dim - w.shape[1]), w[:, at:]], 1)
+    out.load_state_dict(state)
+    return out

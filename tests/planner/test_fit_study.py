@@ -11,7 +11,15 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
-from planner.fit_study import FitSetting, main, pull_mask, pull_metrics, run_pull_weight
+from planner.fit_study import (
+    FitSetting,
+    episode_lengths,
+    history_taps,
+    main,
+    pull_mask,
+    pull_metrics,
+    run_pull_weight,
+)
 from planner.networks import EmpiricalNormalizer
 from planner.policy import LearnedPlanner
 
@@ -31,8 +39,10 @@ def test_fit_setting_parse() -> None:
     assert FitSetting.parse("10:1e-2:cos:w0.05") == FitSetting(10, 1e-2, True, None, 0.05)
     assert FitSetting.parse("20:5e-3:cos:b512:p5") == FitSetting(20, 5e-3, True, 512, 0.0, 5.0)
     assert FitSetting.parse("20:5e-3:a512-256") == FitSetting(20, 5e-3, False, actor_hidden=(512, 256))
+    assert FitSetting.parse("20:5e-3:cos:h5-12-24") == FitSetting(20, 5e-3, True, history_lags=(5, 12, 24))
     for bad in ("20", "20:x", "20:1e-3:lin", "0:1e-3", "5:0", "5:1e-3:b0", "5:1e-3:bx", "5:1e-3:cos:cos", "5:1e-3:w1",
-                "5:1e-3:p0", "5:1e-3:p2:p3", "5:1e-3:a", "5:1e-3:a64-0", "5:1e-3:a64-x"):  # fmt: skip
+                "5:1e-3:p0", "5:1e-3:p2:p3", "5:1e-3:a", "5:1e-3:a64-0", "5:1e-3:a64-x", "5:1e-3:h0", "5:1e-3:h25",
+                "5:1e-3:h5:h6"):  # fmt: skip
         with pytest.raises(ConfigError):
             FitSetting.parse(bad)
 
@@ -167,3 +177,26 @@ def test_the_pull_samples_are_read_at_the_runs_pull_weight(tmp_path: Path) -> No
     (tmp_path / "dagger.json").write_text("[1, 2]")
     with pytest.raises(ConfigError, match="not a DAgger report"):
         run_pull_weight(tmp_path)
+
+
+def test_history_taps_stay_inside_each_episode() -> None:
+    # Two episodes, 4 and 6 steps; every proprioception channel counts the steps of the pool.
+    x = torch.arange(10.0)[:, None].repeat(1, 50)
+    out = history_taps(x, np.array([4, 6]), (1, 2))
+    assert out.shape == (10, 50 + 2 * 43)
+    assert torch.equal(out[:, :50], x)
+    # Lag 1, then lag 2: from the episode's first step where the lag reaches before it.
+    assert out[:, 50].tolist() == [0, 1, 1, 1, 0, 1, 1, 1, 1, 1]
+    assert out[:, 50 + 43].tolist() == [0, 1, 2, 2, 0, 1, 2, 2, 2, 2]
+    with pytest.raises(ConfigError, match="sum to 9"):
+        history_taps(x, np.array([4, 5]), (1,))
+
+
+def test_episode_lengths_saved_or_whole_episodes(tmp_path: Path) -> None:
+    for k, n, saved in ((1, 12, [5, 7]), (2, 8, None), (3, 7, None)):
+        (tmp_path / f"round_{k}").mkdir()
+        extra = {} if saved is None else {"episode_lengths": np.array(saved)}
+        np.savez(tmp_path / f"round_{k}" / "data.npz", labels=np.zeros((n, 10)), **extra)
+    assert episode_lengths(tmp_path, [1, 2], 4).tolist() == [5, 7, 4, 4]
+    with pytest.raises(ConfigError, match="not whole episodes of 4 steps"):
+        episode_lengths(tmp_path, [3], 4)
