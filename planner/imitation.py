@@ -71,7 +71,7 @@ from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from planner.config import save_config
 from planner.networks import with_history_taps
-from planner.observations import action_to_command, command_to_action
+from planner.observations import PROPRIO_GROUPS, action_to_command, command_to_action
 from planner.policy import LearnedPlanner
 from planner.scripted import ScriptedPlanner
 from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig, with_overrides
@@ -467,11 +467,13 @@ def _rate(ds: list[EpisodeData], key: str) -> float | None:
     return float(np.mean([getattr(d, key) for d in ds])) if ds else None
 
 
-def with_history_lags(student: LearnedPlanner, lags: tuple[int, ...], config_json: Path) -> LearnedPlanner:
-    """``student`` with history taps ``lags`` added to its actor (acting as before until refitted),
-    its config written to ``config_json``."""
+def with_history_lags(
+    student: LearnedPlanner, lags: tuple[int, ...], config_json: Path, groups: tuple[str, ...] | None = None
+) -> LearnedPlanner:
+    """``student`` with history taps ``lags`` on the proprioception ``groups`` (default all) added
+    to its actor (acting as before until refitted), its config written to ``config_json``."""
     try:
-        model = with_history_taps(student.model, tuple(lags))
+        model = with_history_taps(student.model, tuple(lags), groups)
     except ValueError as e:
         raise ConfigError(f"--actor-history-lags {' '.join(map(str, lags))}: {e}") from e
     cfg = replace(student.cfg, model=model.cfg)
@@ -494,6 +496,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "keep_optimizer": False,
     "teacher_set": [],
     "actor_history_lags": [],
+    "actor_history_groups": None,
 }
 
 
@@ -560,6 +563,7 @@ def run(
     keep_optimizer: bool = False,
     resume: bool = False,
     history_lags: tuple[int, ...] = (),
+    history_groups: tuple[str, ...] | None = None,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -578,8 +582,8 @@ def run(
     from the stopped run's (:func:`load_for_resume`).
 
     With ``history_lags``, the student's actor also sees the change of its proprioception over
-    those lags (:func:`planner.networks.with_history_taps`; the first round's student acts as
-    ``init``'s), and the run's config, ``out_dir/round_0/config.json``, records them."""
+    those lags (:func:`planner.networks.with_history_taps`; on the proprioception groups
+    ``history_groups``, default all; the first round's student acts as ``init``'s), and the run's config, ``out_dir/round_0/config.json``, records them."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     if resume and keep_optimizer:
@@ -606,7 +610,10 @@ def run(
         "cosine": cosine,
         "fresh_objects": fresh_objects,
         "actor_history_lags": list(history_lags),
+        "actor_history_groups": None if history_groups is None else list(history_groups),
     }
+    if history_groups is not None and not history_lags:
+        raise ConfigError("--actor-history-groups needs --actor-history-lags")
     if history_lags:
         config_json = out_dir / "round_0" / "config.json"
     last_round_s = 0.0
@@ -624,7 +631,7 @@ def run(
         report = {**settings, "max_wall_s": max_wall_s, "rounds": []}
         student = LearnedPlanner.from_checkpoint(init)
         if history_lags:
-            student = with_history_lags(student, history_lags, config_json)
+            student = with_history_lags(student, history_lags, config_json, history_groups)
         ckpt = out_dir / "round_0" / "student.pt"
         save_student(student.model, config_json, ckpt)
     model = student.model
@@ -766,6 +773,13 @@ def main(argv: list[str] | None = None) -> None:
         help="the actor also sees the change of its proprioception over the last K steps, for each K "
         "(ModelConfig.actor_history_lags; default: none, the paper's input)",
     )
+    p.add_argument(
+        "--actor-history-groups",
+        nargs="+",
+        default=None,
+        choices=list(PROPRIO_GROUPS),
+        help="the proprioception groups the history taps cover (default: all)",
+    )
     p.add_argument("--max-fit-steps", type=int, default=None, help="cap on gradient steps per round's fit")
     p.add_argument("--cosine", action="store_true", help="anneal each fit's learning rate to zero (cosine)")
     p.add_argument(
@@ -814,6 +828,7 @@ def main(argv: list[str] | None = None) -> None:
         a.keep_optimizer,
         a.resume,
         tuple(a.actor_history_lags),
+        None if a.actor_history_groups is None else tuple(a.actor_history_groups),
     )
 
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass, field, replace
 import torch
 from torch import nn
 
-from planner.observations import ACTION_DIM, HISTORY_LEN, PRIVILEGED_DIM, PROPRIO_DIM, ObsLayout
+from planner.observations import ACTION_DIM, HISTORY_LEN, PRIVILEGED_DIM, PROPRIO_DIM, PROPRIO_GROUPS, ObsLayout
 
 ARTIEST_MODES = ("gated", "mono", "ext_only")
 #: EE position (3) + rotation columns (6) inside the proprioception vector.
@@ -57,6 +57,8 @@ class ModelConfig:
     #: proprioception channel over the last k steps, appended to the actor's input. Empty (the
     #: default): the actor sees the history only through the beta-VAE's latent, as the paper.
     actor_history_lags: tuple[int, ...] = ()
+    #: The proprioception groups (:data:`planner.observations.PROPRIO_GROUPS`) the taps cover.
+    actor_history_groups: tuple[str, ...] = tuple(PROPRIO_GROUPS)
     init_std: float = 0.6
     extra: dict[str, float] = field(default_factory=dict)
 
@@ -207,9 +209,16 @@ class PlannerModel(nn.Module):
         bad = [k for k in cfg.actor_history_lags if not 1 <= k < HISTORY_LEN]
         if bad:
             raise ValueError(f"actor_history_lags must lie in [1, {HISTORY_LEN - 1}] steps, got {bad}")
+        unknown = [g for g in cfg.actor_history_groups if g not in PROPRIO_GROUPS]
+        if unknown or not cfg.actor_history_groups:
+            raise ValueError(f"actor_history_groups: {unknown or 'none'}; choose from {', '.join(PROPRIO_GROUPS)}")
+        #: The proprioception channels the history taps cover.
+        self.tap_channels = torch.cat(
+            [torch.arange(PROPRIO_GROUPS[g].start, PROPRIO_GROUPS[g].stop) for g in cfg.actor_history_groups]
+        )
         #: The actor's input without the history taps (they come last).
         self.actor_base_dim = PROPRIO_DIM + cfg.latent_dim + layout.safe_dim + 3 + 3 + 2
-        self.actor_dim = self.actor_base_dim + len(cfg.actor_history_lags) * PROPRIO_DIM
+        self.actor_dim = self.actor_base_dim + len(cfg.actor_history_lags) * len(self.tap_channels)
         self.critic_dim = self.actor_dim + PRIVILEGED_DIM + 1
         if cfg.actor_members < 1:
             raise ValueError(f"actor_members must be >= 1, got {cfg.actor_members}")
@@ -249,8 +258,9 @@ class PlannerModel(nn.Module):
 
     def history_taps(self, history: torch.Tensor) -> list[torch.Tensor]:
         """For each of ``actor_history_lags`` k, the newest normalised proprioception less the one
-        k steps before it (the history is oldest first and ends with the current step)."""
-        h = history.reshape(*history.shape[:-1], HISTORY_LEN, PROPRIO_DIM)
+        k steps before it (the history is oldest first and ends with the current step), on the
+        channels of ``actor_history_groups``."""
+        h = history.reshape(*history.shape[:-1], HISTORY_LEN, PROPRIO_DIM)[..., self.tap_channels]
         return [h[..., -1, :] - h[..., -1 - k, :] for k in self.cfg.actor_history_lags]
 
     def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:
@@ -288,16 +298,21 @@ class PlannerModel(nn.Module):
         return dist.mean + dist.stddev * noise, art, actor_in
 
 
-def with_history_taps(model: PlannerModel, lags: tuple[int, ...]) -> PlannerModel:
-    """A copy of ``model`` whose actor also sees the history taps ``lags``
-    (:attr:`ModelConfig.actor_history_lags`) and acts exactly as ``model`` does until it is
+def with_history_taps(
+    model: PlannerModel, lags: tuple[int, ...], groups: tuple[str, ...] | None = None
+) -> PlannerModel:
+    """A copy of ``model`` whose actor also sees the history taps ``lags`` on the proprioception
+    groups ``groups`` (default: all; :attr:`ModelConfig.actor_history_lags`, ``actor_history_groups``) and acts exactly as ``model`` does until it is
     refitted: the new input columns of the actor's and the critic's first layers start at zero.
     Everything else (normaliser, VAE, ArtIEst, the other weights) is ``model``'s."""
     if model.cfg.actor_history_lags:
         raise ValueError(f"the model already has history taps {model.cfg.actor_history_lags}")
     if model.cfg.actor_members != 1:
         raise ValueError("history taps are added to a single actor, not to an ensemble")
-    out = PlannerModel(replace(model.cfg, actor_history_lags=tuple(lags)), model.layout)
+    cfg = replace(model.cfg, actor_history_lags=tuple(lags))
+    if groups is not None:
+        cfg = replace(cfg, actor_history_groups=tuple(groups))
+    out = PlannerModel(cfg, model.layout)
     state = model.state_dict()
     at = model.actor_base_dim
     for key, new_dim in (("actor.0.weight", out.actor_dim), ("critic.0.weight", out.critic_dim)):

@@ -33,6 +33,18 @@ HISTORY_LEN = 25
 ARM_Q_IN_JOINTS = np.array([spec.JOINT_NAMES.index(n) for n in (*spec.ARM_JOINT_NAMES, *spec.GRIPPER_JOINT_NAMES)])
 PROPRIO_DIM = 8 + 6 + ACTION_DIM + 3 + 3 + 9 + 3 + 1
 PRIVILEGED_DIM = 3 + 3 + 1 + 1 + 1
+#: The proprioception's channel groups, in order (:func:`proprioception`).
+PROPRIO_GROUPS: dict[str, slice] = {
+    "arm_q": slice(0, 8),
+    "arm_targets": slice(8, 14),
+    "prev_action": slice(14, 24),
+    "base_lin_vel": slice(24, 27),
+    "base_ang_vel": slice(27, 30),
+    "ee_pos": slice(30, 33),
+    "ee_rot": slice(33, 39),
+    "gravity": slice(39, 42),
+    "finger": slice(42, 43),
+}
 
 #: Action -> command scales: EE position [m], EE rotation vector [rad], base velocity.
 EE_POS_SCALE_M = np.array([0.35, 0.35, 0.35])

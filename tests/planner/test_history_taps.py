@@ -13,7 +13,7 @@ from openheart.errors import ConfigError
 from planner.config import load_config
 from planner.imitation import save_student, with_history_lags
 from planner.networks import PlannerModel, with_history_taps
-from planner.observations import HISTORY_LEN, PROPRIO_DIM
+from planner.observations import HISTORY_LEN, PROPRIO_DIM, PROPRIO_GROUPS
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
 
@@ -106,3 +106,30 @@ def test_a_student_with_taps_is_saved_and_loads_with_them(tmp_path: Path) -> Non
     assert torch.equal(back.model.act(obs, deterministic=True)[0], tapped.model.act(obs, deterministic=True)[0])
     with pytest.raises(ConfigError, match="actor-history-lags"):
         with_history_lags(student, (0,), tmp_path / "bad" / "config.json")
+
+
+def test_taps_cover_only_the_chosen_groups() -> None:
+    base = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
+    model = with_history_taps(base, (5, 12), ("prev_action", "finger"))
+    assert model.actor_dim == base.actor_dim + 2 * (10 + 1)
+    obs = _obs(model, 5, 3)
+    actor_in, _, _, g = model.features(obs)
+    hist = g["history"].reshape(-1, HISTORY_LEN, PROPRIO_DIM)
+    channels = [*range(14, 24), 42]
+    assert [int(c) for c in model.tap_channels] == channels
+    assert PROPRIO_GROUPS["prev_action"] == slice(14, 24) and PROPRIO_GROUPS["finger"] == slice(42, 43)
+    want = torch.cat([hist[:, -1, channels] - hist[:, -6, channels], hist[:, -1, channels] - hist[:, -13, channels]], 1)
+    assert torch.allclose(actor_in[:, base.actor_dim :], want)
+    a0, _, _ = base.act(obs, deterministic=True)
+    assert torch.allclose(model.act(obs, deterministic=True)[0], a0, atol=1e-5)
+    for bad in (("finger", "knee"), ()):
+        with pytest.raises(ValueError, match="actor_history_groups"):
+            with_history_taps(base, (5,), bad)
+
+
+def test_history_groups_without_lags_are_refused(tmp_path: Path) -> None:
+    from planner.imitation import Round, run
+
+    with pytest.raises(ConfigError, match="needs --actor-history-lags"):
+        run(Path(DEFAULT_CHECKPOINT), tmp_path / "run", [Round("ideal", 0.5, 1)], history_groups=("finger",))
+    assert not (tmp_path / "run").exists()
