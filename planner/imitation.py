@@ -582,8 +582,9 @@ def run(
     from the stopped run's (:func:`load_for_resume`).
 
     With ``history_lags``, the student's actor also sees the change of its proprioception over
-    those lags (:func:`planner.networks.with_history_taps`; on the proprioception groups
-    ``history_groups``, default all; the first round's student acts as ``init``'s), and the run's config, ``out_dir/round_0/config.json``, records them."""
+    those lags, on the proprioception groups ``history_groups`` (default all;
+    :func:`planner.networks.with_history_taps`; the first round's student acts as ``init``'s).
+    The run's config, ``out_dir/round_0/config.json``, records them."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     if resume and keep_optimizer:

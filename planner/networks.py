@@ -53,9 +53,11 @@ class ModelConfig:
     #: Actor MLPs whose action means are averaged (:class:`MeanOfActors`); 1: a single actor.
     actor_members: int = 1
     critic_hidden: tuple[int, ...] = (256, 128, 64)
-    #: History taps of the actor: for each lag k (in 50 Hz steps), the change of every
-    #: proprioception channel over the last k steps, appended to the actor's input. Empty (the
-    #: default): the actor sees the history only through the beta-VAE's latent, as the paper.
+    #: History taps of the actor: for each lag k (in 50 Hz steps), the change of the
+    #: proprioception channels of ``actor_history_groups`` over the last k steps, appended to the
+    #: actor's input. Empty (the default): the actor sees the history only through the beta-VAE's
+    #: latent, as in the paper. Tried in docs/planner.md, "Stage 20": better on the tracker,
+    #: worse on the legged robot.
     actor_history_lags: tuple[int, ...] = ()
     #: The proprioception groups (:data:`planner.observations.PROPRIO_GROUPS`) the taps cover.
     actor_history_groups: tuple[str, ...] = tuple(PROPRIO_GROUPS)
@@ -302,9 +304,10 @@ def with_history_taps(
     model: PlannerModel, lags: tuple[int, ...], groups: tuple[str, ...] | None = None
 ) -> PlannerModel:
     """A copy of ``model`` whose actor also sees the history taps ``lags`` on the proprioception
-    groups ``groups`` (default: all; :attr:`ModelConfig.actor_history_lags`, ``actor_history_groups``) and acts exactly as ``model`` does until it is
-    refitted: the new input columns of the actor's and the critic's first layers start at zero.
-    Everything else (normaliser, VAE, ArtIEst, the other weights) is ``model``'s."""
+    groups ``groups`` (default: all; :attr:`ModelConfig.actor_history_lags`,
+    ``actor_history_groups``), and acts exactly as ``model`` does until it is refitted: the new
+    input columns of the actor's and the critic's first layers start at zero. Everything else
+    (normaliser, VAE, ArtIEst, the other weights) is ``model``'s."""
     if model.cfg.actor_history_lags:
         raise ValueError(f"the model already has history taps {model.cfg.actor_history_lags}")
     if model.cfg.actor_members != 1:
