@@ -33,7 +33,7 @@ import numpy as np
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from planner.imitation import TEACHERS, DaggerPlanner
-from planner.observations import heading_rotation
+from planner.observations import action_to_command, heading_rotation
 from planner.policy import LearnedPlanner
 from planner.rotations import yaw_of_quat
 from planner.teacher import FeedbackTeacher, Privileged
@@ -69,6 +69,8 @@ class Trace:
     pull_segments: int = 0
     pull_lead_m: float | None = None
     pull_alignment: float | None = None
+    #: With ``every`` N > 0, every N-th step (:func:`step_row`).
+    steps: list[dict[str, Any]] | None = None
 
 
 class Step(NamedTuple):
@@ -82,6 +84,8 @@ class Step(NamedTuple):
     finger_gap_m: float
     lead_m: float  # the actor's EE target less the measured EE
     lead_alignment: float  # that lead's cosine with the true opening direction
+    lead_along_m: float  # the actor's lead along the true opening direction
+    label_lead_along_m: float  # the teacher's label's EE target less the measured EE, along it
 
 
 class TracingPlanner(DaggerPlanner):
@@ -110,18 +114,48 @@ class TracingPlanner(DaggerPlanner):
             teacher_close = bool(self.labels[-1][9] > 0)
             gap = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
             r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))
-            lead = np.asarray(state.base_pos_world) + r_wh @ np.asarray(cmd.ee_pos_m) - ee
+            base = np.asarray(state.base_pos_world)
+            lead = base + r_wh @ np.asarray(cmd.ee_pos_m) - ee
+            label_lead = base + r_wh @ np.asarray(action_to_command(self.labels[-1]).ee_pos_m) - ee
             n = float(np.linalg.norm(lead))
-            cos = float(lead @ self._priv.opening_dir) / n if n > 1e-9 else 0.0
-            self.rows.append(Step(teacher.mode, d, cmd.gripper_close, teacher_close, self._priv.on_handle, gap, n, cos))
+            u = self._priv.opening_dir
+            cos = float(lead @ u) / n if n > 1e-9 else 0.0
+            on = self._priv.on_handle
+            along, label_along = float(lead @ u), float(label_lead @ u)
+            self.rows.append(
+                Step(teacher.mode, d, cmd.gripper_close, teacher_close, on, gap, n, cos, along, label_along)
+            )
         return cmd
 
 
+def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
+    """One traced step for the ``steps`` list: its time, the teacher's mode, both gripper
+    commands, and the actor's and the label's EE lead along the true opening direction."""
+    return {
+        "t_s": round(k * dt_s, 2),
+        "mode": r.mode,
+        "close": bool(r.close),
+        "teacher_close": bool(r.teacher_close),
+        "ee_to_handle_m": round(r.ee_to_handle_m, 4),
+        "lead_along_m": round(r.lead_along_m, 4),
+        "label_lead_along_m": round(r.label_lead_along_m, 4),
+    }
+
+
 def trace(
-    checkpoint: Path, objects: list[str], episodes: int, split: str = "train", seed: int = 0, teacher: str = "feedback"
+    checkpoint: Path,
+    objects: list[str],
+    episodes: int,
+    split: str = "train",
+    seed: int = 0,
+    teacher: str = "feedback",
+    every: int = 0,
 ) -> list[Trace]:
     """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object, shadowed by
-    ``teacher`` (a feedback teacher of :data:`planner.imitation.TEACHERS`)."""
+    ``teacher`` (a feedback teacher of :data:`planner.imitation.TEACHERS`); with ``every`` N > 0,
+    each trace also lists every N-th step (:func:`step_row`)."""
+    if every < 0:
+        raise ConfigError(f"--every {every}: a step count >= 0")
     from openheart.evaluation import episode_seed, run_episode
     from planner.articulated import list_objects
 
@@ -162,6 +196,7 @@ def trace(
                     sum(1 for k, r in enumerate(rows) if r.mode == "pull" and (k == 0 or rows[k - 1].mode != "pull")),
                     round(float(np.median([r.lead_m for r in pulls])), 4) if pulls else None,
                     round(float(np.median([r.lead_alignment for r in pulls])), 3) if pulls else None,
+                    [step_row(k, rows[k], planner.control_dt_s) for k in range(0, len(rows), every)] if every else None,
                 )
             )
     return out
@@ -209,8 +244,15 @@ def main(argv: list[str] | None = None) -> None:
         help="the teacher that shadows the actor (the one its DAgger ran with)",
     )
     p.add_argument("--summary", action="store_true", help="end with a line of episodes per outcome class")
+    p.add_argument(
+        "--every",
+        type=int,
+        default=0,
+        metavar="N",
+        help="also list every N-th step: mode, gripper commands, the actor's and the label's EE lead along the opening",
+    )
     a = p.parse_args(argv)
-    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher)
+    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every)
     for t in traces:
         print(json.dumps({**asdict(t), "outcome": classify(t)}))
     if a.summary:

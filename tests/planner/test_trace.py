@@ -14,6 +14,7 @@ CKPT = Path(__file__).resolve().parents[2] / "planner" / "checkpoints" / "planne
 
 def test_a_traced_episode_accounts_for_every_step() -> None:
     (t,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1)
+    assert t.steps is None  # listed only with every > 0
     assert sum(t.modes.values()) == 750  # 15 s at 50 Hz, one teacher mode per step
     assert set(t.modes) <= {"walk", "reach", "close", "pull", "release"}
     assert "walk" in t.modes  # every episode starts 1-3 m from the object
@@ -34,6 +35,19 @@ def test_a_traced_episode_accounts_for_every_step() -> None:
     else:
         assert t.pull_on_handle_fraction is None and t.pull_finger_gap_m is None
         assert t.pull_segments == 0 and t.pull_lead_m is None and t.pull_alignment is None
+
+
+def test_every_nth_step_is_listed_with_both_leads() -> None:
+    (t,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1, every=100)
+    assert t.steps is not None
+    assert [r["t_s"] for r in t.steps] == [0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0, 14.0]
+    assert {r["mode"] for r in t.steps} <= set(t.modes)
+    for r in t.steps:
+        assert abs(r["lead_along_m"]) < 0.5 and abs(r["label_lead_along_m"]) < 0.5
+        if r["mode"] == "pull":  # the label leads the handle, within hold_m of the EE, by pull_lead_m
+            assert r["teacher_close"] and r["label_lead_along_m"] >= 0.0
+    with pytest.raises(ConfigError, match="--every -1"):
+        trace(CKPT, ["train_13_drawer_handle"], episodes=1, every=-1)
 
 
 def test_the_shadowing_teacher_must_be_a_feedback_teacher() -> None:
