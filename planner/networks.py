@@ -323,3 +323,27 @@ def with_history_taps(
         state[key] = torch.cat([w[:, :at], w.new_zeros(w.shape[0], new_dim - w.shape[1]), w[:, at:]], 1)
     out.load_state_dict(state)
     return out
+
+
+def zero_history_taps(model: PlannerModel, groups: tuple[str, ...]) -> list[int]:
+    """A run-time ablation, in place: the actor's first-layer weights on the history taps of the
+    proprioception ``groups`` (every lag) set to zero, so the actor acts as if those channels had
+    not changed. Returns the actor-input columns zeroed."""
+    if not model.cfg.actor_history_lags or model.cfg.actor_members != 1:
+        raise ValueError("the model has no history taps on a single actor to zero")
+    missing = [g for g in groups if g not in model.cfg.actor_history_groups]
+    if missing:
+        raise ValueError(f"not among the model's tapped groups {model.cfg.actor_history_groups}: {missing}")
+    ch = [int(c) for c in model.tap_channels]
+    cols = [
+        model.actor_base_dim + j * len(ch) + ch.index(c)
+        for j in range(len(model.cfg.actor_history_lags))
+        for g in groups
+        for c in range(PROPRIO_GROUPS[g].start, PROPRIO_GROUPS[g].stop)
+    ]
+    first = model.actor[0] if isinstance(model.actor, nn.Sequential) else None
+    if not isinstance(first, nn.Linear):
+        raise ValueError("the actor does not start with a linear layer")
+    with torch.no_grad():
+        first.weight[:, cols] = 0.0
+    return cols

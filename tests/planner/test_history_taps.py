@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import replace
+from itertools import pairwise
 from pathlib import Path
 
 import numpy as np
@@ -127,9 +128,39 @@ def test_taps_cover_only_the_chosen_groups() -> None:
             with_history_taps(base, (5,), bad)
 
 
+def test_the_proprioception_groups_tile_it_in_order() -> None:
+    ends = [(sl.start, sl.stop) for sl in PROPRIO_GROUPS.values()]
+    assert ends[0][0] == 0 and ends[-1][1] == PROPRIO_DIM
+    assert all(a[1] == b[0] for a, b in pairwise(ends))
+
+
 def test_history_groups_without_lags_are_refused(tmp_path: Path) -> None:
     from planner.imitation import Round, run
 
     with pytest.raises(ConfigError, match="needs --actor-history-lags"):
         run(Path(DEFAULT_CHECKPOINT), tmp_path / "run", [Round("ideal", 0.5, 1)], history_groups=("finger",))
     assert not (tmp_path / "run").exists()
+
+
+def test_zeroed_taps_no_longer_move_the_action(tmp_path: Path) -> None:
+    from planner.ablate_taps import ablate
+
+    base = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    cfg_json = tmp_path / "run" / "round_0" / "config.json"
+    tapped = with_history_lags(base, (5, 12), cfg_json, ("finger", "base_lin_vel"))
+    with torch.no_grad():
+        tapped.model.actor[0].weight[:, base.model.actor_dim :] = 0.2
+    src = tmp_path / "run" / "round_1" / "student.pt"
+    save_student(tapped.model, cfg_json, src)
+    dst = tmp_path / "ablated" / "student.pt"
+    assert ablate(src, dst, ("base_lin_vel",)) == 2 * 3
+    out = LearnedPlanner.from_checkpoint(dst).model
+    w = out.actor[0].weight[:, base.model.actor_dim :]
+    # Tap columns per lag: finger (1), then base_lin_vel (3), in the model's group order.
+    assert torch.all(w[:, [1, 2, 3, 5, 6, 7]] == 0) and torch.all(w[:, [0, 4]] == 0.2)
+    with pytest.raises(ConfigError, match="not among the model's tapped groups"):
+        ablate(src, tmp_path / "x" / "student.pt", ("ee_pos",))
+    with pytest.raises(ConfigError, match="no history taps"):
+        ablate(Path(DEFAULT_CHECKPOINT), tmp_path / "y" / "student.pt", ("finger",))
+    with pytest.raises(ConfigError, match="overwrite"):
+        ablate(src, src, ("finger",))
