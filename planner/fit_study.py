@@ -229,17 +229,20 @@ def study(
     if any(s.pull_weight is not None for s in settings) and not bool(pull_mask(y, w, pw).any()):
         raise ConfigError(f"{run_dir}: no pull samples to reweight (a feedback-teacher run?)")
     held = None if eval_round is None else load_pool(run_dir, [eval_round])
+    lengths = held_lengths = None
+    if any(s.history_lags for s in settings):  # the episodes the taps must stay inside
+        steps = round(load_config(init.parent / "config.json").env.episode_s / LearnedPlanner.control_dt_s)
+        lengths = episode_lengths(run_dir, rounds, steps)
+        held_lengths = None if eval_round is None else episode_lengths(run_dir, [eval_round], steps)
     out: list[dict[str, object]] = []
     for s in settings:
         torch.manual_seed(seed)
         model = LearnedPlanner.from_checkpoint(init).model
         xs, held_s = x, held
-        if s.history_lags:
-            steps = round(model_episode_s(init) / LearnedPlanner.control_dt_s)
-            xs = history_taps(x, episode_lengths(run_dir, rounds, steps), s.history_lags)
-            if held is not None and eval_round is not None:
-                tapped = history_taps(held[0], episode_lengths(run_dir, [eval_round], steps), s.history_lags)
-                held_s = (tapped, held[1], held[2])
+        if s.history_lags and lengths is not None:
+            xs = history_taps(x, lengths, s.history_lags)
+            if held is not None and held_lengths is not None:
+                held_s = (history_taps(held[0], held_lengths, s.history_lags), held[1], held[2])
         if s.actor_hidden is not None or s.history_lags:
             hidden = model.cfg.actor_hidden if s.actor_hidden is None else s.actor_hidden
             model.actor = mlp(xs.shape[1], hidden, ACTION_DIM)
@@ -270,11 +273,6 @@ def study(
         print(json.dumps(row), flush=True)
         out.append(row)
     return out
-
-
-def model_episode_s(init: Path) -> float:
-    """The episode length [s] of the training config beside ``init``."""
-    return float(load_config(init.parent / "config.json").env.episode_s)
 
 
 def check_fits(run_dir: Path, rounds: list[int]) -> list[dict[str, object]]:

@@ -261,9 +261,22 @@ class PlannerModel(nn.Module):
     def history_taps(self, history: torch.Tensor) -> list[torch.Tensor]:
         """For each of ``actor_history_lags`` k, the newest normalised proprioception less the one
         k steps before it (the history is oldest first and ends with the current step), on the
-        channels of ``actor_history_groups``."""
+        channels of ``actor_history_groups``. Laid out lag by lag (:meth:`tap_columns`)."""
+        if not self.cfg.actor_history_lags:
+            return []  # the default: nothing to gather on the planner's 50 Hz step
         h = history.reshape(*history.shape[:-1], HISTORY_LEN, PROPRIO_DIM)[..., self.tap_channels]
         return [h[..., -1, :] - h[..., -1 - k, :] for k in self.cfg.actor_history_lags]
+
+    def tap_columns(self, groups: tuple[str, ...]) -> list[int]:
+        """The actor-input columns of the history taps of the proprioception ``groups``, every lag
+        (after the base input, one block of ``tap_channels`` per lag, as :meth:`history_taps`)."""
+        ch = [int(c) for c in self.tap_channels]
+        return [
+            self.actor_base_dim + j * len(ch) + ch.index(c)
+            for j in range(len(self.cfg.actor_history_lags))
+            for g in groups
+            for c in range(PROPRIO_GROUPS[g].start, PROPRIO_GROUPS[g].stop)
+        ]
 
     def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:
         mean = self.actor(actor_in)
@@ -334,13 +347,7 @@ def zero_history_taps(model: PlannerModel, groups: tuple[str, ...]) -> list[int]
     missing = [g for g in groups if g not in model.cfg.actor_history_groups]
     if missing:
         raise ValueError(f"not among the model's tapped groups {model.cfg.actor_history_groups}: {missing}")
-    ch = [int(c) for c in model.tap_channels]
-    cols = [
-        model.actor_base_dim + j * len(ch) + ch.index(c)
-        for j in range(len(model.cfg.actor_history_lags))
-        for g in groups
-        for c in range(PROPRIO_GROUPS[g].start, PROPRIO_GROUPS[g].stop)
-    ]
+    cols = model.tap_columns(groups)
     first = model.actor[0] if isinstance(model.actor, nn.Sequential) else None
     if not isinstance(first, nn.Linear):
         raise ValueError("the actor does not start with a linear layer")

@@ -200,3 +200,20 @@ def test_episode_lengths_saved_or_whole_episodes(tmp_path: Path) -> None:
     assert episode_lengths(tmp_path, [1, 2], 4).tolist() == [5, 7, 4, 4]
     with pytest.raises(ConfigError, match="not whole episodes of 4 steps"):
         episode_lengths(tmp_path, [3], 4)
+
+
+def test_a_tapped_setting_fits_a_wider_fresh_actor(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    n_in = LearnedPlanner.from_checkpoint(STAGE6).model.actor_dim
+    rng = np.random.default_rng(1)
+    for k in (1, 2):
+        (tmp_path / f"round_{k}").mkdir()
+        x = rng.normal(size=(300, n_in)).astype(np.float32)
+        np.savez(tmp_path / f"round_{k}" / "data.npz", inputs=x, labels=np.tanh(x[:, :10]).astype(np.float32),
+                 weights=np.ones(300, np.float32), episode_lengths=np.array([100, 200]))  # fmt: skip
+    _report(tmp_path)
+    main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3", "1:1e-3:h2-5",
+          "--batch", "64", "--eval-round", "2"])  # fmt: skip
+    plain, tapped = (json.loads(line) for line in capsys.readouterr().out.strip().splitlines())
+    assert plain["history_lags"] == [] and tapped["history_lags"] == [2, 5]
+    assert tapped["samples"] == 300 and tapped["eval_loss"] > 0
+    assert tapped["loss_train"] != plain["loss_train"]  # another actor: 115 + 2 x 43 inputs, fresh
