@@ -92,6 +92,16 @@ class IdealConfig:
             legged robot can push, far below a rigid velocity-driven body).
         base_torque_nm: torque limit of the trunk's yaw velocity actuator [N m].
         ik_iters: damped-least-squares iterations per control step.
+        trot_sway_vel_mps: range of the amplitude [m/s] of a trot's sway added to the reported
+            base velocity (x, y) while the base command walks: the legged robot's measured
+            velocity swings at the gait frequency, which this trunk's does not
+            (``python -m planner.motion_gap``). (0, 0): none.
+        trot_sway_ee_m: range of the amplitude [m] of the same sway on the EE target (the arm
+            then moves the EE), per axis. (0, 0): none.
+        trot_period_s: the sway's period [s] (the legged robot's gait cycle,
+            ``controllers.gait.GaitConfig.period_s``).
+        trot_start_speed: base command norm above which the trunk counts as trotting
+            (|v| [m/s] + 0.3 m * |yaw rate| [rad/s], as ``GaitConfig.start_speed``).
     """
 
     physics_dt_s: float = 0.005
@@ -106,8 +116,18 @@ class IdealConfig:
     base_force_n: float = 60.0
     base_torque_nm: float = 20.0
     ik_iters: int = 2
+    trot_sway_vel_mps: tuple[float, float] = (0.0, 0.0)
+    trot_sway_ee_m: tuple[float, float] = (0.0, 0.0)
+    trot_period_s: float = 0.36
+    trot_start_speed: float = 0.03
 
     def __post_init__(self) -> None:
+        for name in ("trot_sway_vel_mps", "trot_sway_ee_m"):
+            lo, hi = getattr(self, name)
+            if not 0.0 <= lo <= hi:
+                raise ConfigError(f"{name} must be a range 0 <= low <= high, got {(lo, hi)}")
+        if self.trot_period_s <= 0:
+            raise ConfigError(f"trot_period_s must be > 0, got {self.trot_period_s}")
         n = self.control_dt_s / self.physics_dt_s
         if abs(n - round(n)) > 1e-9 or round(n) < 1:
             raise ConfigError(
@@ -283,6 +303,10 @@ class _EpisodeParams:
     lag_s: float = 0.04
     ee_offset_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
     base_height_m: float = 0.32
+    sway_vel_mps: float = 0.0
+    sway_ee_m: float = 0.0
+    #: Phases [rad] of the sway: velocity x, y, then EE x, y, z.
+    sway_phase: np.ndarray = field(default_factory=lambda: np.zeros(5))
 
 
 class IdealTracker:
@@ -326,6 +350,8 @@ class IdealTracker:
         self._params = _EpisodeParams()
         self._filtered = Command.default().as_vector()
         self._base_cmd = np.zeros(3)
+        self._trot_phi = 0.0
+        self._vel_sway = np.zeros(2)
         self.set_config(self.config)
         self._arm_target = self._arm_home.copy()
         self._rng = np.random.default_rng(0)
@@ -357,6 +383,7 @@ class IdealTracker:
             lag_s=float(rng.uniform(*c.lag_s)),
             ee_offset_m=rng.uniform(-c.ee_offset_m, c.ee_offset_m, 3),
             base_height_m=float(rng.uniform(*c.base_height_m)),
+            **self._sway_params(rng),
         )
         mujoco.mj_resetData(self.model, self.data)
         self.model.body_pos[self.base_body][2] = self._params.base_height_m
@@ -367,9 +394,31 @@ class IdealTracker:
         self.data.ctrl[self._finger_act] = _FINGER_OPEN_M
         self._arm_target = self._arm_home.copy()
         self._base_cmd = np.zeros(3)
+        self._trot_phi, self._vel_sway = 0.0, np.zeros(2)
         p, r = self.ik.fk(self._arm_home)
         self._filtered = np.concatenate([p, Rotation.from_matrix(r).as_quat(), np.zeros(3), [0.0]])
         mujoco.mj_forward(self.model, self.data)
+
+    def _sway_params(self, rng: np.random.Generator) -> dict[str, Any]:
+        """The episode's trot sway draws; none (and no draw, so the other knobs' draws stay as
+        they were) when the sway is off."""
+        c = self.config
+        if max(c.trot_sway_vel_mps + c.trot_sway_ee_m) <= 0.0:
+            return {}
+        return {
+            "sway_vel_mps": float(rng.uniform(*c.trot_sway_vel_mps)),
+            "sway_ee_m": float(rng.uniform(*c.trot_sway_ee_m)),
+            "sway_phase": rng.uniform(0.0, 2 * np.pi, 5),
+        }
+
+    def _sway(self, base_cmd: np.ndarray) -> np.ndarray:
+        """Advance the trot clock while ``base_cmd`` (vx, vy, yaw rate) walks; the sway's unit
+        signal (5,) now (zeros while standing)."""
+        c = self.config
+        if float(np.linalg.norm(base_cmd[:2])) + 0.3 * abs(float(base_cmd[2])) <= c.trot_start_speed:
+            return np.zeros(5)
+        self._trot_phi = (self._trot_phi + c.control_dt_s / c.trot_period_s) % 1.0
+        return np.sin(2 * np.pi * self._trot_phi + self._params.sway_phase)
 
     def step(self, command: Command) -> None:
         """Track ``command`` for one control period."""
@@ -384,7 +433,9 @@ class IdealTracker:
         qt = target[3:7] if np.dot(target[3:7], f[3:7]) >= 0 else -target[3:7]
         f[3:7] += a * (qt - f[3:7])
         f[3:7] /= np.linalg.norm(f[3:7])
-        p_t = f[:3] + prm.ee_offset_m + self._rng.normal(0.0, c.ee_noise_m, 3)
+        sway = self._sway(self._base_cmd)
+        self._vel_sway = prm.sway_vel_mps * sway[:2]
+        p_t = f[:3] + prm.ee_offset_m + self._rng.normal(0.0, c.ee_noise_m, 3) + prm.sway_ee_m * sway[2:]
         r_t = _quat_to_matrix(f[3:7])
         q_arm = self.data.qpos[self._arm_qpos]
         self._arm_target = self.ik.solve(self._arm_target * 0.5 + q_arm * 0.5, p_t, r_t, c.ik_iters)
@@ -412,6 +463,7 @@ class IdealTracker:
         vb = self.data.qvel[self._base_dof]
         cy, sy = np.cos(yaw), np.sin(yaw)
         v_body = np.array([cy * vb[0] + sy * vb[1], -sy * vb[0] + cy * vb[1], 0.0])
+        v_body[:2] += self._vel_sway
         v = np.concatenate(
             [v_body, [0.0, 0.0, vb[2]], np.zeros(12), self.data.qvel[self._arm_dof], self.data.qvel[self._finger_dof]]
         )

@@ -64,6 +64,9 @@ class EvalConfig:
     #: ``low_level="ideal"`` only: 1 = the legged robot's trunk limits (``IdealConfig``), 0 = the
     #: loose ones of the first planner checkpoints (``controllers.ideal.LOOSE_TRUNK_LIMITS``).
     trunk_blend: float = 1.0
+    #: ``low_level="ideal"`` only: ``FIELD=VALUE`` overrides of the tracker's ``IdealConfig``
+    #: (``--tracker-set``, :func:`openheart.overrides.apply_overrides`).
+    tracker_set: tuple[str, ...] = ()
 
 
 @dataclass
@@ -198,10 +201,17 @@ def _estimate(planner: Planner) -> np.ndarray | None:
 
 
 def run_episode(
-    obj: Any, planner: Planner, low_level: str, seed: int, episode_s: float = EPISODE_S, trunk_blend: float = 1.0
+    obj: Any,
+    planner: Planner,
+    low_level: str,
+    seed: int,
+    episode_s: float = EPISODE_S,
+    trunk_blend: float = 1.0,
+    tracker_set: tuple[str, ...] = (),
 ) -> EpisodeResult:
     """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
-    ``trunk_blend``: the idealised trunk's limits (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
+    ``trunk_blend``, ``tracker_set``: the idealised tracker's trunk limits and overrides
+    (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
     from planner.articulated import GraspContacts, JointIndex, alpha_now, xi_norm
     from planner.env import EnvConfig, push_excess, robot_weight_n, sample_start
 
@@ -212,8 +222,10 @@ def run_episode(
     n_steps = round(episode_s / planner.control_dt_s)
     if low_level == "ideal":
         from controllers.ideal import IdealConfig, IdealTracker, blend_trunk_limits
+        from openheart.overrides import apply_overrides
 
-        tr = IdealTracker(obj.xml_path, blend_trunk_limits(IdealConfig(), trunk_blend))
+        ideal = apply_overrides(IdealConfig(), tracker_set, "tracker")
+        tr = IdealTracker(obj.xml_path, blend_trunk_limits(ideal, trunk_blend))
         tr.reset(xy, yaw, rng)
         model, data = tr.model, tr.data
         get_state = tr.robot_state
@@ -528,7 +540,7 @@ def _worker_run(job: tuple[int, int]) -> EpisodeResult:
 
 def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> EpisodeResult:
     seed = episode_seed(cfg.seed, i, e)
-    res = run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend)
+    res = run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend, cfg.tracker_set)
     res.episode, res.seed = e, seed
     return res
 

@@ -67,8 +67,10 @@ from typing import Any
 import numpy as np
 import torch
 
+from controllers.ideal import IdealConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
+from openheart.overrides import apply_overrides
 from planner.config import save_config
 from planner.networks import with_history_taps
 from planner.observations import PROPRIO_GROUPS, action_to_command, command_to_action
@@ -274,12 +276,13 @@ def _init(
     extra: tuple[str, ...] = (),
     pull_weight: float = 1.0,
     teacher_set: tuple[str, ...] = (),
+    tracker_set: tuple[str, ...] = (),
 ) -> None:
     torch.set_num_threads(1)
     student = LearnedPlanner.from_checkpoint(checkpoint)
     planner = DaggerPlanner(student, beta, teacher, teacher_set)
     planner.grasp_weight, planner.pull_weight = grasp_weight, pull_weight
-    _w.update(planner=planner, objs=load_objects(split, extra))
+    _w.update(planner=planner, objs=load_objects(split, extra), tracker_set=tracker_set)
 
 
 def _episode(job: tuple[int, int, str]) -> EpisodeData:
@@ -288,7 +291,7 @@ def _episode(job: tuple[int, int, str]) -> EpisodeData:
     i, seed, low_level = job
     p: DaggerPlanner = _w["planner"]
     obj = _w["objs"][i]
-    res = run_episode(obj, p, low_level, seed)
+    res = run_episode(obj, p, low_level, seed, tracker_set=_w["tracker_set"] if low_level == "ideal" else ())
     return EpisodeData(
         obj.name,
         seed,
@@ -314,9 +317,11 @@ def collect(
     extra: tuple[str, ...] = (),
     pull_weight: float = 1.0,
     teacher_set: tuple[str, ...] = (),
+    tracker_set: tuple[str, ...] = (),
 ) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
-    whose annotation files ``extra`` names."""
+    whose annotation files ``extra`` names; ``tracker_set``: overrides of the idealised
+    tracker's ``IdealConfig`` in ``ideal`` rounds."""
     from tqdm import tqdm
 
     from openheart.evaluation import episode_seed
@@ -326,7 +331,9 @@ def collect(
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
     with mp.get_context("spawn").Pool(
-        workers, _init, (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight, teacher_set)
+        workers,
+        _init,
+        (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight, teacher_set, tracker_set),
     ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
@@ -497,6 +504,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "teacher_set": [],
     "actor_history_lags": [],
     "actor_history_groups": None,
+    "tracker_set": [],
 }
 
 
@@ -564,6 +572,7 @@ def run(
     resume: bool = False,
     history_lags: tuple[int, ...] = (),
     history_groups: tuple[str, ...] | None = None,
+    tracker_set: tuple[str, ...] = (),
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -584,9 +593,13 @@ def run(
     With ``history_lags``, the student's actor also sees the change of its proprioception over
     those lags, on the proprioception groups ``history_groups`` (default all;
     :func:`planner.networks.with_history_taps`; the first round's student acts as ``init``'s).
-    The run's config, ``out_dir/round_0/config.json``, records them."""
+    The run's config, ``out_dir/round_0/config.json``, records them.
+
+    ``tracker_set``: ``FIELD=VALUE`` overrides of the idealised tracker's ``IdealConfig`` in the
+    ``ideal`` rounds (``--tracker-set trot_sway_vel_mps=0.04,0.09``)."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
+    apply_overrides(IdealConfig(), tracker_set, "tracker")  # and a bad --tracker-set
     if resume and keep_optimizer:
         raise ConfigError("--resume with --keep-optimizer: the optimizer's state is not saved with a round")
     torch.manual_seed(seed)
@@ -612,6 +625,7 @@ def run(
         "fresh_objects": fresh_objects,
         "actor_history_lags": list(history_lags),
         "actor_history_groups": None if history_groups is None else list(history_groups),
+        "tracker_set": list(tracker_set),
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -650,7 +664,9 @@ def run(
             folder = out_dir / f"round_{k + 1}" / "objects"
             extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
         fresh_names = {Path(q).stem for q in extra}
-        data = collect(ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight, teacher_set)
+        data = collect(
+            ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight, teacher_set, tracker_set
+        )
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         pool_w += [d.weights for d in data]
@@ -751,6 +767,14 @@ def main(argv: list[str] | None = None) -> None:
         help="override fields of the feedback teacher's TeacherConfig, e.g. back_up_x_m=0.45",
     )
     p.add_argument(
+        "--tracker-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="override fields of the idealised tracker's IdealConfig in ideal rounds, "
+        "e.g. trot_sway_vel_mps=0.04,0.09 (default: none)",
+    )
+    p.add_argument(
         "--reject-worse-fits",
         action="store_true",
         help="undo a round's fit that ends with a higher loss on the pool than the actor it started from",
@@ -830,6 +854,7 @@ def main(argv: list[str] | None = None) -> None:
         a.resume,
         tuple(a.actor_history_lags),
         None if a.actor_history_groups is None else tuple(a.actor_history_groups),
+        tuple(a.tracker_set),
     )
 
 

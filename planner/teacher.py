@@ -31,14 +31,14 @@ a grasp from the fingers alone.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, fields, replace
+from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
-from openheart.errors import ConfigError
+from openheart.overrides import apply_overrides
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS, heading_rotation
 from planner.rotations import quat_to_matrix, yaw_of_quat
@@ -121,26 +121,9 @@ class TeacherConfig:
 
 def with_overrides(cfg: TeacherConfig, items: list[str] | tuple[str, ...]) -> TeacherConfig:
     """``cfg`` with ``FIELD=VALUE`` items applied (``--teacher-set back_up_x_m=0.45``); a field
-    that does not exist or a value of the wrong type is a :class:`ConfigError`."""
-    kinds = {f.name: f.type for f in fields(TeacherConfig)}
-    out: dict[str, object] = {}
-    for item in items:
-        name, sep, text = item.partition("=")
-        if not sep or name not in kinds:
-            raise ConfigError(f"teacher setting {item!r}: expected FIELD=VALUE with FIELD one of {', '.join(kinds)}")
-        kind = str(kinds[name])
-        try:
-            if kind == "bool":
-                if text not in ("true", "false"):
-                    raise ValueError(text)
-                out[name] = text == "true"
-            elif kind == "float":
-                out[name] = float(text)
-            else:
-                raise ConfigError(f"teacher setting {item!r}: {name} ({kind}) cannot be set from the command line")
-        except ValueError as e:
-            raise ConfigError(f"teacher setting {item!r}: {name} takes a {kind}") from e
-    return replace(cfg, **out)  # type: ignore[arg-type]
+    that does not exist or a value of the wrong type is a :class:`ConfigError`
+    (:func:`openheart.overrides.apply_overrides`)."""
+    return apply_overrides(cfg, items, "teacher")
 
 
 @dataclass(frozen=True)

@@ -36,6 +36,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="--low-level ideal only: the legged robot's trunk limits, or the loose ones of the first checkpoints",
     )
     p.add_argument(
+        "--tracker-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="--low-level ideal only: override fields of the tracker's IdealConfig, e.g. trot_sway_vel_mps=0.04,0.09",
+    )
+    p.add_argument(
         "--no-envelope",
         action="store_true",
         help="send the learned planner's base-velocity command without its training clip and slew",
@@ -81,6 +88,17 @@ def _eval(args: argparse.Namespace) -> int:
         raise SystemExit("--trunk-limits loose applies to --low-level ideal only")
     if args.workers < 1 or args.episodes < 1:
         raise SystemExit("--workers and --episodes must be >= 1")
+    if args.tracker_set:
+        from controllers.ideal import IdealConfig
+        from openheart.errors import ConfigError as _ConfigError
+        from openheart.overrides import apply_overrides
+
+        if args.low_level != "ideal":
+            raise SystemExit("--tracker-set applies to --low-level ideal only")
+        try:
+            apply_overrides(IdealConfig(), args.tracker_set, "tracker")  # refused before any episode
+        except _ConfigError as e:
+            raise SystemExit(str(e)) from e
     cfg = EvalConfig(
         split=args.split,
         episodes=args.episodes,
@@ -88,6 +106,7 @@ def _eval(args: argparse.Namespace) -> int:
         low_level=args.low_level,
         seed=args.seed,
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
+        tracker_set=tuple(args.tracker_set),
     )
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
         if args.checkpoint is not None or args.stochastic or args.oracle_alpha:
@@ -130,6 +149,8 @@ def _eval(args: argparse.Namespace) -> int:
         out["envelope"] = envelope
         out["deterministic"] = deterministic
         out["checkpoint"] = _shown(ckpt)
+    if args.tracker_set:
+        out["tracker_set"] = list(args.tracker_set)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)

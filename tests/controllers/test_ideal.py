@@ -71,3 +71,57 @@ def test_trunk_limit_curriculum_blends_and_applies() -> None:
     assert np.max(np.abs(tr.model.actuator_forcerange[tr._base_act[:2]])) == loose.base_force_n
     with pytest.raises(ConfigError, match="control_dt_s"):
         tr.set_config(IdealConfig(control_dt_s=0.04))
+
+
+def _walk(tr: IdealTracker, base_vel: tuple[float, float, float], steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """(reported (vx, vy), true trunk (vx, vy)) per step, in the base frame, walking ``base_vel``."""
+    cmd = Command(np.array([0.45, 0.0, 0.3]), np.array([0, 0, 0, 1.0]), np.array(base_vel), False)
+    rep, true = [], []
+    for _ in range(steps):
+        tr.step(cmd)
+        rep.append(tr.robot_state().v[:2].copy())
+        yaw = tr.base_pose()[1]
+        vb = tr.data.qvel[tr._base_dof[:2]]
+        c, s = np.cos(yaw), np.sin(yaw)
+        true.append([c * vb[0] + s * vb[1], -s * vb[0] + c * vb[1]])
+    return np.array(rep), np.array(true)
+
+
+def test_trot_sway_swings_the_reported_velocity_at_the_gait_period_only_while_walking() -> None:
+    quiet = dict(lag_s=(0.02, 0.02), ee_noise_m=0.0, ee_offset_m=0.0)
+    cfg = IdealConfig(**quiet, trot_sway_vel_mps=(0.05, 0.05), trot_period_s=0.4)
+    tr = IdealTracker(None, cfg)
+    tr.reset(np.zeros(2), 0.0, np.random.default_rng(3))
+    rep, true = _walk(tr, (0.0, 0.0, 0.0), 50)  # standing: no sway
+    np.testing.assert_allclose(rep, true, atol=1e-12)
+    rep, true = _walk(tr, (0.3, 0.0, 0.0), 200)  # 4 s walking
+    sway = rep - true
+    np.testing.assert_allclose(np.max(np.abs(sway[20:]), axis=0), 0.05, atol=0.005)
+    f = np.fft.rfftfreq(len(sway), cfg.control_dt_s)
+    peak = f[np.argmax(np.abs(np.fft.rfft(sway[:, 1])))]
+    assert peak == pytest.approx(1 / cfg.trot_period_s, abs=0.15)
+    # Off (the default), the tracker reports its trunk's velocity and draws nothing more per episode.
+    a, b = IdealTracker(None, IdealConfig(**quiet)), IdealTracker(None, IdealConfig(**quiet))
+    a.reset(np.zeros(2), 0.0, rng_a := np.random.default_rng(5))
+    b.reset(np.zeros(2), 0.0, rng_b := np.random.default_rng(5))
+    assert rng_a.random() == rng_b.random()
+    rep, true = _walk(a, (0.3, 0.1, 0.0), 50)
+    np.testing.assert_allclose(rep, true, atol=1e-12)
+
+
+def test_trot_sway_on_the_ee_target_moves_the_ee_and_bad_ranges_are_refused() -> None:
+    quiet = dict(lag_s=(0.02, 0.02), ee_noise_m=0.0, ee_offset_m=0.0)
+    ee = {}
+    for amp in (0.0, 0.02):
+        tr = IdealTracker(None, IdealConfig(**quiet, trot_sway_ee_m=(amp, amp)))
+        tr.reset(np.zeros(2), 0.0, np.random.default_rng(1))
+        _walk(tr, (0.2, 0.0, 0.0), 60)
+        p = []
+        for _ in range(40):
+            _walk(tr, (0.2, 0.0, 0.0), 1)
+            p.append(tr.ik.fk(tr.robot_state().joint_pos[12:18])[0])
+        ee[amp] = np.ptp(np.array(p), axis=0)
+    assert np.max(ee[0.02]) > 0.015 and np.max(ee[0.0]) < 0.005
+    for bad in (dict(trot_sway_vel_mps=(0.1, 0.05)), dict(trot_sway_ee_m=(-0.01, 0.0)), dict(trot_period_s=0.0)):
+        with pytest.raises(ConfigError):
+            IdealConfig(**bad)

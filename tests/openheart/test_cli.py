@@ -40,6 +40,13 @@ def test_eval_refuses_a_bad_teacher_setting_and_one_for_another_planner() -> Non
     assert r.returncode != 0 and "--teacher-set" in r.stderr
 
 
+def test_eval_refuses_a_bad_tracker_setting_and_one_for_the_legged_robot() -> None:
+    r = _run("eval", "--low-level", "ideal", "--tracker-set", "trot_sway=0.1", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "trot_sway_vel_mps" in r.stderr  # names the fields it knows
+    r = _run("eval", "--tracker-set", "trot_sway_vel_mps=0.04,0.09", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "--low-level ideal" in r.stderr
+
+
 def test_eval_compare_reads_two_reports_and_refuses_a_broken_one(tmp_path) -> None:
     row = {"object": "test_00_left_bar", "direction": "left", "episode": 0, "seed": 0}
     (tmp_path / "a.json").write_text(json.dumps({"per_episode": [{**row, "success": False}]}))

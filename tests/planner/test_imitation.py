@@ -328,3 +328,17 @@ def test_resume_refuses_what_it_cannot_go_on_with(tmp_path):
     (out / "dagger.json").write_text("{not json")
     with pytest.raises(ConfigError, match="not a DAgger report"):
         run(ck, out, two, resume=True)
+
+
+def test_a_tracker_setting_is_checked_before_any_work_and_on_resume(tmp_path):
+    from planner.imitation import run
+    from planner.policy import DEFAULT_CHECKPOINT
+
+    ck = Path(DEFAULT_CHECKPOINT)
+    two = [Round("ideal", 0.5, 1), Round("ideal", 0.1, 1)]
+    with pytest.raises(ConfigError, match="tracker setting 'trot_sway=0.1'"):
+        run(ck, tmp_path / "bad", two, tracker_set=("trot_sway=0.1",))
+    assert not (tmp_path / "bad").exists()
+    out, _ = _stopped_run(tmp_path)  # a report made before tracker_set existed: none was set
+    with pytest.raises(ConfigError, match=r"tracker_set \[\] \(run\) != \['trot_sway_vel_mps=0.04,0.09'\]"):
+        run(ck, out, two, tracker_set=("trot_sway_vel_mps=0.04,0.09",), resume=True)
