@@ -11,7 +11,8 @@ and the object, and the object's joint dynamics, are simulated by MuJoCo.
 
 Realism knobs, randomised per episode (:class:`IdealConfig`): a first-order lag
 on the command, noise on the EE target, a constant EE tracking offset, the
-trunk height. Frames follow :mod:`openheart.contracts`: the command is in the
+trunk height, and (off by default) a trot's sway on the reported base velocity and the EE
+target while the base walks. Frames follow :mod:`openheart.contracts`: the command is in the
 heading frame, which here coincides with the (flat) base frame.
 
 Costs: a 50 Hz step is a few 5 ms physics substeps plus two IK iterations, about

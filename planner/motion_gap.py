@@ -8,7 +8,8 @@ the actor's observation is built every step as the actor would see it, and its p
 (:data:`planner.observations.PROPRIO_GROUPS`) is recorded. Per low level and channel group the
 report gives the standard deviation of the proprioception's change over each lag (the history
 taps of ``ModelConfig.actor_history_lags`` read exactly these), and the fraction of the change's
-power above 1 Hz (the trot's band: a first-order lag has little there). The ratio ``qp / ideal``
+power above 1 Hz (the trot's band: a first-order lag has little there) with the frequency
+where most of it lies. The ratio ``qp / ideal``
 per group and lag says which channels the tracker moves unlike the legged robot.
 """
 
@@ -81,7 +82,7 @@ def record(
 def motion_stats(episodes: list[np.ndarray], dt_s: float = 0.02) -> dict[str, dict[str, float]]:
     """Per channel group: ``lagK`` the std of ``x_t - x_{t-K}`` (pooled over channels and
     episodes), ``high_band`` the fraction of the one-step change's power above
-    :data:`HIGH_BAND_HZ`."""
+    :data:`HIGH_BAND_HZ`, ``peak_hz`` the frequency above it with the most of that power."""
     out: dict[str, dict[str, float]] = {}
     for name, sl in PROPRIO_GROUPS.items():
         row: dict[str, float] = {}
@@ -89,13 +90,19 @@ def motion_stats(episodes: list[np.ndarray], dt_s: float = 0.02) -> dict[str, di
             d = np.concatenate([x[lag:, sl] - x[:-lag, sl] for x in episodes if len(x) > lag])
             row[f"lag{lag}"] = float(np.sqrt(np.mean(d**2)))
         hi = tot = 0.0
+        spectrum: dict[float, float] = {}
         for x in episodes:
             d = np.diff(x[:, sl], axis=0)
             p = np.abs(np.fft.rfft(d - d.mean(axis=0), axis=0)) ** 2
             f = np.fft.rfftfreq(len(d), dt_s)
             hi += float(p[f > HIGH_BAND_HZ].sum())
             tot += float(p.sum())
+            # Power per 0.1 Hz bin, so episodes of other lengths pool.
+            for fk, pk in zip(np.round(f, 1), p.sum(axis=1), strict=True):
+                if fk > HIGH_BAND_HZ:
+                    spectrum[float(fk)] = spectrum.get(float(fk), 0.0) + float(pk)
         row["high_band"] = hi / tot if tot > 0 else 0.0
+        row["peak_hz"] = max(spectrum, key=lambda k: spectrum[k]) if hi > 0 else 0.0
         out[name] = row
     return out
 
@@ -103,7 +110,7 @@ def motion_stats(episodes: list[np.ndarray], dt_s: float = 0.02) -> dict[str, di
 def compare(ideal: dict[str, dict[str, float]], qp: dict[str, dict[str, float]]) -> dict[str, dict[str, float]]:
     """``qp / ideal`` per group and statistic (inf where the tracker's is 0)."""
     return {
-        g: {k: (qp[g][k] / v if v > 0 else float("inf")) for k, v in ideal[g].items() if k != "high_band"}
+        g: {k: (qp[g][k] / v if v > 0 else float("inf")) for k, v in ideal[g].items() if k.startswith("lag")}
         for g in ideal
     }
 

@@ -1,4 +1,4 @@
-"""Where does an actor fail? Trace it against the feedback teacher on the idealised tracker.
+"""Where does an actor fail? Trace it against the feedback teacher, on the tracker or the legged robot.
 
 ``python -m planner.trace CHECKPOINT --objects train_13_drawer_handle train_07_up_handle --episodes 1``
 
@@ -16,7 +16,12 @@ parks in front of the handle shows ``reach`` to the end; one that reaches but do
 off the handle; one hooked beside the handle by one finger, ``pull`` with a finger gap but
 seldom both fingers on it; one that does not let go when the teacher does, ``release`` with a
 low agreement (``--teacher feedback-regrasp``). Each line names the episode's outcome class
-(:func:`classify`); ``--summary`` ends with their counts, overall and by handle type.
+(:func:`classify`); ``--summary`` ends with their counts, overall and by handle type. Per mode it
+also gives how often the actor's base command, and the label's, would make the legged robot trot.
+
+``--low-level qp`` traces on the legged robot under the whole-body QP (the actor's base command
+held in the QP's range, as ``openheart eval`` holds it), so an episode there is the eval's
+episode of the same seed; ``--objects all`` traces every object of the split.
 """
 
 from __future__ import annotations
@@ -71,6 +76,10 @@ class Trace:
     pull_alignment: float | None = None
     #: With ``every`` N > 0, every N-th step (:func:`step_row`).
     steps: list[dict[str, Any]] | None = None
+    #: Per teacher mode, the fraction of steps whose base command would make the legged robot
+    #: trot (:func:`trots`): the actor's, and the teacher's label's.
+    trot_by_mode: dict[str, float] | None = None
+    label_trot_by_mode: dict[str, float] | None = None
 
 
 class Step(NamedTuple):
@@ -86,6 +95,8 @@ class Step(NamedTuple):
     lead_alignment: float  # that lead's cosine with the true opening direction
     lead_along_m: float  # the actor's lead along the true opening direction
     label_lead_along_m: float  # the teacher's label's EE target less the measured EE, along it
+    trot: bool = False  # the actor's base command would make the legged robot trot
+    label_trot: bool = False  # the label's would
 
 
 class TracingPlanner(DaggerPlanner):
@@ -122,10 +133,33 @@ class TracingPlanner(DaggerPlanner):
             cos = float(lead @ u) / n if n > 1e-9 else 0.0
             on = self._priv.on_handle
             along, label_along = float(lead @ u), float(label_lead @ u)
+            label_base = action_to_command(self.labels[-1]).base_vel
             self.rows.append(
-                Step(teacher.mode, d, cmd.gripper_close, teacher_close, on, gap, n, cos, along, label_along)
+                Step(
+                    teacher.mode,
+                    d,
+                    cmd.gripper_close,
+                    teacher_close,
+                    on,
+                    gap,
+                    n,
+                    cos,
+                    along,
+                    label_along,
+                    trots(cmd.base_vel),
+                    trots(label_base),
+                )
             )
         return cmd
+
+
+def trots(base_vel: np.ndarray) -> bool:
+    """Whether the base command (vx, vy, yaw rate) starts the legged robot's trot
+    (``controllers.gait.GaitConfig.start_speed``: below it the robot stands on four feet)."""
+    from controllers.gait import GaitConfig
+
+    v = np.asarray(base_vel, dtype=float)
+    return bool(float(np.linalg.norm(v[:2])) + 0.3 * abs(float(v[2])) > GaitConfig().start_speed)
 
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
@@ -150,33 +184,46 @@ def trace(
     seed: int = 0,
     teacher: str = "feedback",
     every: int = 0,
+    low_level: str = "ideal",
 ) -> list[Trace]:
-    """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object, shadowed by
-    ``teacher`` (a feedback teacher of :data:`planner.imitation.TEACHERS`); with ``every`` N > 0,
-    each trace also lists every N-th step (:func:`step_row`)."""
+    """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object (``["all"]``:
+    every object of ``split``), shadowed by ``teacher`` (a feedback teacher of
+    :data:`planner.imitation.TEACHERS`), on ``low_level`` (``ideal``: the tracker; ``qp``: the
+    legged robot under the whole-body QP, the actor's base command held in the QP's range as
+    ``openheart eval`` holds it); with ``every`` N > 0, each trace also lists every N-th step
+    (:func:`step_row`)."""
     if every < 0:
         raise ConfigError(f"--every {every}: a step count >= 0")
     from openheart.evaluation import episode_seed, run_episode
     from planner.articulated import list_objects
 
+    if low_level not in ("ideal", "qp"):
+        raise ConfigError(f"--low-level {low_level!r}: ideal or qp")
     catalogue = {o.name: (i, o) for i, o in enumerate(list_objects(split))}
+    if list(objects) == ["all"]:
+        objects = list(catalogue)
     missing = [n for n in objects if n not in catalogue]
     if missing:
         raise ConfigError(f"not in the {split} split: {', '.join(missing)}")
     if teacher not in FEEDBACK_TEACHERS:
         raise ConfigError(f"trace needs a feedback teacher, got {teacher!r}")
-    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint), teacher)
+    from planner.policy import QP_BASE_VEL_LIMIT
+
+    limit = QP_BASE_VEL_LIMIT if low_level == "qp" else None
+    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint, base_vel_limit=limit), teacher)
     out: list[Trace] = []
     for name in objects:
         i, obj = catalogue[name]
         for e in range(episodes):
             s = episode_seed(seed, i, e)
-            res = run_episode(obj, planner, "ideal", s)
+            res = run_episode(obj, planner, low_level, s)
             rows = planner.rows
             dist = np.array([r.ee_to_handle_m for r in rows])
             by_mode: dict[str, list[bool]] = {}
+            trot: dict[str, list[tuple[bool, bool]]] = {}
             for r in rows:
                 by_mode.setdefault(r.mode, []).append(r.close == r.teacher_close)
+                trot.setdefault(r.mode, []).append((r.trot, r.label_trot))
             pulls = [r for r in rows if r.mode == "pull"]
             out.append(
                 Trace(
@@ -197,6 +244,8 @@ def trace(
                     round(float(np.median([r.lead_m for r in pulls])), 4) if pulls else None,
                     round(float(np.median([r.lead_alignment for r in pulls])), 3) if pulls else None,
                     [step_row(k, rows[k], planner.control_dt_s) for k in range(0, len(rows), every)] if every else None,
+                    {m: round(float(np.mean([a for a, _ in v])), 3) for m, v in trot.items()},
+                    {m: round(float(np.mean([b for _, b in v])), 3) for m, v in trot.items()},
                 )
             )
     return out
@@ -233,7 +282,15 @@ def summarise(traces: list[Trace]) -> dict[str, Any]:
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("checkpoint", type=Path)
-    p.add_argument("--objects", nargs="+", required=True, help="object names, e.g. train_13_drawer_handle")
+    p.add_argument(
+        "--objects", nargs="+", required=True, help="object names, e.g. train_13_drawer_handle; all: the whole split"
+    )
+    p.add_argument(
+        "--low-level",
+        choices=("ideal", "qp"),
+        default="ideal",
+        help="ideal: the idealised tracker; qp: the legged robot under the whole-body QP (slower)",
+    )
     p.add_argument("--episodes", type=int, default=1)
     p.add_argument("--split", default="train")
     p.add_argument("--seed", type=int, default=0)
@@ -252,7 +309,7 @@ def main(argv: list[str] | None = None) -> None:
         help="also list every N-th step: mode, gripper commands, the actor's and the label's EE lead along the opening",
     )
     a = p.parse_args(argv)
-    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every)
+    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level)
     for t in traces:
         print(json.dumps({**asdict(t), "outcome": classify(t)}))
     if a.summary:

@@ -336,7 +336,7 @@ def test_a_tracker_setting_is_checked_before_any_work_and_on_resume(tmp_path):
 
     ck = Path(DEFAULT_CHECKPOINT)
     two = [Round("ideal", 0.5, 1), Round("ideal", 0.1, 1)]
-    with pytest.raises(ConfigError, match="tracker setting 'trot_sway=0.1'"):
+    with pytest.raises(ConfigError, match=r"tracker setting 'trot_sway=0\.1'"):
         run(ck, tmp_path / "bad", two, tracker_set=("trot_sway=0.1",))
     assert not (tmp_path / "bad").exists()
     out, _ = _stopped_run(tmp_path)  # a report made before tracker_set existed: none was set

@@ -24,16 +24,17 @@ def test_lag_spread_and_band_of_a_sinusoid_by_hand() -> None:
     for k in LAGS:
         want = np.sqrt(2) * amp * abs(np.sin(np.pi * hz * k * 0.02)) / np.sqrt(3)
         assert s[f"lag{k}"] == pytest.approx(want, rel=0.02)
-    assert s["high_band"] > 0.99
+    assert s["high_band"] > 0.99 and s["peak_hz"] == pytest.approx(hz, abs=0.1)
     assert motion_stats([_episode(0.2, amp)])["base_lin_vel"]["high_band"] < 0.01
-    assert motion_stats([_episode(hz, amp)])["finger"] == {**{f"lag{k}": 0.0 for k in LAGS}, "high_band": 0.0}
+    still = {**{f"lag{k}": 0.0 for k in LAGS}, "high_band": 0.0, "peak_hz": 0.0}
+    assert motion_stats([_episode(hz, amp)])["finger"] == still
 
 
 def test_the_ratio_is_per_group_and_lag() -> None:
     slow, fast = motion_stats([_episode(2.8, 0.02)]), motion_stats([_episode(2.8, 0.05)])
     r = compare(slow, fast)
     assert r["base_lin_vel"]["lag1"] == pytest.approx(2.5)
-    assert "high_band" not in r["base_lin_vel"] and r["finger"]["lag1"] == float("inf")
+    assert set(r["base_lin_vel"]) == {f"lag{k}" for k in LAGS} and r["finger"]["lag1"] == float("inf")
 
 
 def test_records_what_the_actor_sees_on_the_tracker_with_and_without_sway() -> None:

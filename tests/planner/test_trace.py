@@ -1,9 +1,10 @@
-"""planner.trace: the feedback teacher shadows an actor on the idealised tracker."""
+"""planner.trace: the feedback teacher shadows an actor on the idealised tracker or the legged robot."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from openheart.errors import ConfigError
@@ -85,3 +86,27 @@ def test_outcome_classes() -> None:
     s = summarise([_trace("x_knob", False, {"pull": 9}, 0.5), _trace("y_knob", True, {"pull": 9}, 0.5)])
     assert s["episodes"] == 2 and s["outcomes"]["grasped_short"] == 1 and s["outcomes"]["opened"] == 1
     assert s["by_handle"] == {"knob": {**dict.fromkeys(OUTCOMES, 0), "opened": 1, "grasped_short": 1}}
+
+
+def test_trot_threshold_is_the_gaits() -> None:
+    from controllers.gait import GaitConfig
+    from planner.trace import trots
+
+    s = GaitConfig().start_speed
+    assert not trots(np.zeros(3)) and not trots(np.array([0.9 * s, 0.0, 0.0]))
+    assert trots(np.array([0.0, 1.1 * s, 0.0])) and trots(np.array([0.0, 0.0, 1.1 * s / 0.3]))
+
+
+def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
+    """On ``qp`` the traced actor is the one ``openheart eval`` runs: the committed report's
+    episode 0 on this object opens the same fraction."""
+    import json
+
+    report = json.loads((CKPT.parent / "eval_qp_test.json").read_text())
+    row = next(r for r in report["per_episode"] if r["object"] == "test_12_drawer_bar" and r["episode"] == 0)
+    (t,) = trace(CKPT, ["test_12_drawer_bar"], episodes=1, split="test", low_level="qp")
+    assert t.seed == row["seed"] and t.open_fraction == pytest.approx(row["open_fraction"], abs=2e-3)
+    assert t.trot_by_mode is not None and set(t.trot_by_mode) == set(t.modes)
+    assert t.trot_by_mode["walk"] > 0.5  # the approach walks
+    with pytest.raises(ConfigError, match="--low-level pd"):
+        trace(CKPT, ["test_12_drawer_bar"], episodes=1, low_level="pd")
