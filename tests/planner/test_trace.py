@@ -108,5 +108,5 @@ def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
     assert t.seed == row["seed"] and t.open_fraction == pytest.approx(row["open_fraction"], abs=2e-3)
     assert t.trot_by_mode is not None and set(t.trot_by_mode) == set(t.modes)
     assert t.trot_by_mode["walk"] > 0.5  # the approach walks
-    with pytest.raises(ConfigError, match="--low-level pd"):
+    with pytest.raises(ConfigError, match="--low-level 'pd'"):
         trace(CKPT, ["test_12_drawer_bar"], episodes=1, low_level="pd")
