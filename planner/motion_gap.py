@@ -7,7 +7,7 @@ The feedback teacher drives (so each episode reaches, grasps and pulls as a good
 the actor's observation is built every step as the actor would see it, and its proprioception
 (:data:`planner.observations.PROPRIO_GROUPS`) is recorded. Per low level and channel group the
 report gives the standard deviation of the proprioception's change over each lag (the history
-taps of ``ModelConfig.actor_history_lags`` read exactly these), and the fraction of the change's
+taps of ``ModelConfig.actor_history_lags`` read these, normalised), and the fraction of the change's
 power above 1 Hz (the trot's band: a first-order lag has little there) with the frequency
 where most of it lies. The ratio ``qp / ideal``
 per group and lag says which channels the tracker moves unlike the legged robot.

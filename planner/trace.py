@@ -35,6 +35,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from controllers.gait import GaitConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from planner.imitation import TEACHERS, DaggerPlanner
@@ -50,6 +51,8 @@ FINAL_STEPS = 250
 HOOKED_ON_HANDLE = 0.1
 #: The teachers that can shadow an actor (they read the privileged facts a trace reports).
 FEEDBACK_TEACHERS = tuple(t for t in TEACHERS if t.startswith("feedback"))
+#: Base command norm above which the legged robot trots (the gait's default).
+_TROT_START_SPEED = GaitConfig().start_speed
 #: The outcome classes of :func:`classify`, in order.
 OUTCOMES = ("opened", "never_closed", "closed_no_pull", "hooked", "grasped_short")
 
@@ -156,10 +159,8 @@ class TracingPlanner(DaggerPlanner):
 def trots(base_vel: np.ndarray) -> bool:
     """Whether the base command (vx, vy, yaw rate) starts the legged robot's trot
     (``controllers.gait.GaitConfig.start_speed``: below it the robot stands on four feet)."""
-    from controllers.gait import GaitConfig
-
     v = np.asarray(base_vel, dtype=float)
-    return bool(float(np.linalg.norm(v[:2])) + 0.3 * abs(float(v[2])) > GaitConfig().start_speed)
+    return bool(float(np.linalg.norm(v[:2])) + 0.3 * abs(float(v[2])) > _TROT_START_SPEED)
 
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
