@@ -63,6 +63,12 @@ class GaitConfig:
         return (1.0 - self.duty) * self.period_s
 
 
+def command_speed(base_vel: np.ndarray) -> float:
+    """The base command's norm the trot starts on (:attr:`GaitConfig.start_speed`):
+    |v| [m/s] + 0.3 m * |yaw rate| [rad/s] of (vx, vy, yaw rate)."""
+    return math.hypot(float(base_vel[0]), float(base_vel[1])) + 0.3 * abs(float(base_vel[2]))
+
+
 @dataclass(frozen=True)
 class LegPhase:
     """Where one leg is in its cycle.

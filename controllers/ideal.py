@@ -32,6 +32,7 @@ import mujoco
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from controllers.gait import GaitConfig, command_speed
 from openheart.contracts import Command, RobotState
 from openheart.errors import ConfigError
 from openheart.world import compile_scene, object_include
@@ -56,6 +57,8 @@ _FINGER_OPEN_M, _FINGER_CLOSED_M = 0.057, 0.021
 #: from :class:`IdealConfig` (``base_force_n``, ``base_torque_nm``).
 _BASE_KV_LIN, _BASE_FORCE_N = 3000.0, 250.0  # [N s/m], [N]
 _BASE_KV_YAW, _BASE_TORQUE_NM = 400.0, 80.0  # [N m s/rad], [N m]
+#: The legged robot trots while its base command is over this norm (:func:`command_speed`).
+_TROT_START_SPEED = GaitConfig().start_speed
 #: Trunk mass standing in for the removed legs [kg] (Go2 total 15 kg).
 _TRUNK_MASS_KG = 15.0
 
@@ -99,10 +102,9 @@ class IdealConfig:
             (``python -m planner.motion_gap``). (0, 0): none.
         trot_sway_ee_m: range of the amplitude [m] of the same sway on the EE target (the arm
             then moves the EE), per axis. (0, 0): none.
-        trot_period_s: the sway's period [s] (the legged robot's gait cycle,
-            ``controllers.gait.GaitConfig.period_s``).
-        trot_start_speed: base command norm above which the trunk counts as trotting
-            (|v| [m/s] + 0.3 m * |yaw rate| [rad/s], as ``GaitConfig.start_speed``).
+        trot_period_s: the sway's period [s] (default: the legged robot's gait cycle,
+            ``controllers.gait.GaitConfig.period_s``). The trunk counts as trotting while its
+            base command is over the gait's ``start_speed``.
     """
 
     physics_dt_s: float = 0.005
@@ -119,8 +121,7 @@ class IdealConfig:
     ik_iters: int = 2
     trot_sway_vel_mps: tuple[float, float] = (0.0, 0.0)
     trot_sway_ee_m: tuple[float, float] = (0.0, 0.0)
-    trot_period_s: float = 0.36
-    trot_start_speed: float = 0.03
+    trot_period_s: float = GaitConfig.period_s
 
     def __post_init__(self) -> None:
         for name in ("trot_sway_vel_mps", "trot_sway_ee_m"):
@@ -416,7 +417,7 @@ class IdealTracker:
         """Advance the trot clock while ``base_cmd`` (vx, vy, yaw rate) walks; the sway's unit
         signal (5,) now (zeros while standing)."""
         c = self.config
-        if float(np.linalg.norm(base_cmd[:2])) + 0.3 * abs(float(base_cmd[2])) <= c.trot_start_speed:
+        if command_speed(base_cmd) <= _TROT_START_SPEED:
             return np.zeros(5)
         self._trot_phi = (self._trot_phi + c.control_dt_s / c.trot_period_s) % 1.0
         return np.sin(2 * np.pi * self._trot_phi + self._params.sway_phase)
@@ -434,9 +435,11 @@ class IdealTracker:
         qt = target[3:7] if np.dot(target[3:7], f[3:7]) >= 0 else -target[3:7]
         f[3:7] += a * (qt - f[3:7])
         f[3:7] /= np.linalg.norm(f[3:7])
-        sway = self._sway(self._base_cmd)
-        self._vel_sway = prm.sway_vel_mps * sway[:2]
-        p_t = f[:3] + prm.ee_offset_m + self._rng.normal(0.0, c.ee_noise_m, 3) + prm.sway_ee_m * sway[2:]
+        p_t = f[:3] + prm.ee_offset_m + self._rng.normal(0.0, c.ee_noise_m, 3)
+        if prm.sway_vel_mps > 0.0 or prm.sway_ee_m > 0.0:  # off by default: nothing on the step
+            sway = self._sway(self._base_cmd)
+            self._vel_sway = prm.sway_vel_mps * sway[:2]
+            p_t = p_t + prm.sway_ee_m * sway[2:]
         r_t = _quat_to_matrix(f[3:7])
         q_arm = self.data.qpos[self._arm_qpos]
         self._arm_target = self.ik.solve(self._arm_target * 0.5 + q_arm * 0.5, p_t, r_t, c.ik_iters)

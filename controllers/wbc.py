@@ -47,7 +47,7 @@ import numpy as np
 import pinocchio as pin
 import placo
 
-from controllers.gait import GaitConfig, TrotScheduler, foothold, swing_reference
+from controllers.gait import GaitConfig, TrotScheduler, command_speed, foothold, swing_reference
 from controllers.gripper import GripperConfig, gripper_force
 from controllers.kinematics import rot_z, yaw_of_quat_xyzw
 from openheart.contracts import N_ACTUATORS, Command, JointCommand, RobotState
@@ -451,8 +451,7 @@ class WholeBodyQP:
         cmd_v = command.base_vel
         wz = float(cmd_v[2])
 
-        speed = math.hypot(cmd_v[0], cmd_v[1]) + 0.3 * abs(wz)
-        self._scheduler.advance(dt, speed > cfg.gait.start_speed)
+        self._scheduler.advance(dt, command_speed(cmd_v) > cfg.gait.start_speed)
         walking = self._scheduler.walking
 
         # Trunk reference: the command integrated, held within reach of the measured trunk.

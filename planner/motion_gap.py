@@ -37,14 +37,16 @@ class _Recording(LearnedPlanner):
     """The learned planner, keeping the proprioception part of each observation."""
 
     rows: list[np.ndarray]
+    _proprio: slice
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
         self.rows = []
+        self._proprio = self.model.layout.slices()["proprio"]
 
     def observation(self, state: RobotState, perception: ObjectPerception) -> np.ndarray:
         obs = super().observation(state, perception)
-        self.rows.append(obs[self.model.layout.slices()["proprio"]].copy())
+        self.rows.append(obs[self._proprio].copy())
         return obs
 
 

@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from controllers.gait import GaitConfig
+from controllers.gait import GaitConfig, command_speed
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from planner.imitation import TEACHERS, DaggerPlanner
@@ -159,8 +159,7 @@ class TracingPlanner(DaggerPlanner):
 def trots(base_vel: np.ndarray) -> bool:
     """Whether the base command (vx, vy, yaw rate) starts the legged robot's trot
     (``controllers.gait.GaitConfig.start_speed``: below it the robot stands on four feet)."""
-    v = np.asarray(base_vel, dtype=float)
-    return bool(float(np.linalg.norm(v[:2])) + 0.3 * abs(float(v[2])) > _TROT_START_SPEED)
+    return command_speed(base_vel) > _TROT_START_SPEED
 
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:

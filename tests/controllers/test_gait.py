@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
-from controllers.gait import GaitConfig, TrotScheduler, foothold, swing_reference
+from controllers.gait import GaitConfig, TrotScheduler, command_speed, foothold, swing_reference
 
 
 def test_swing_reference_derivatives_match_finite_differences() -> None:
@@ -61,3 +62,9 @@ def test_foothold_is_raibert_plus_capture_point() -> None:
     p = foothold(nominal, base, v, 0.0, cmd, 0.1, cfg, 0.33)
     expected_xy = base[:2] + v[:2] * 0.1 + nominal[:2] + 0.5 * cfg.stance_s * cmd[:2] + 0.2 * (v[:2] - cmd[:2])
     np.testing.assert_allclose(p[:2], expected_xy)
+
+
+def test_command_speed_adds_the_yaw_rate_at_a_30_cm_lever() -> None:
+    assert command_speed(np.array([0.3, 0.4, 0.0])) == pytest.approx(0.5)
+    assert command_speed(np.array([0.0, 0.0, -1.0])) == pytest.approx(0.3)
+    assert command_speed(np.array([0.03, 0.04, 0.5])) == pytest.approx(0.2)
