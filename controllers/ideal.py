@@ -35,6 +35,7 @@ from scipy.spatial.transform import Rotation
 from controllers.gait import GaitConfig, command_speed
 from openheart.contracts import Command, RobotState
 from openheart.errors import ConfigError
+from openheart.rotations import quat_to_matrix
 from openheart.world import compile_scene, object_include
 from robots import spec
 from robots.description import mjcf_path
@@ -244,24 +245,15 @@ class ArmIK:
     def __init__(self, damping: float = 1e-3, w_rot: float = 0.3, max_step_rad: float = 0.3) -> None:
         import pinocchio as pin
 
-        from robots.loaders import pinocchio_model
+        from robots.loaders import arm_model
 
-        full = pinocchio_model()
-        q_ref = pin.neutral(full)
-        for n, val in spec.standing_pose().joints_rad.items():
-            q_ref[full.joints[full.getJointId(n)].idx_q] = val
-        lock = [full.getJointId("root_joint")] if full.existJointName("root_joint") else [1]
-        lock += [full.getJointId(n) for n in (*spec.LEG_JOINT_NAMES, *spec.GRIPPER_JOINT_NAMES)]
         self._pin = pin
-        self.model = pin.buildReducedModel(full, sorted(set(lock)), q_ref)
+        self.model = arm_model()
         self.data = self.model.createData()
         self.frame = self.model.getFrameId(spec.EE_FRAME)
         self.lower = self.model.lowerPositionLimit.copy()
         self.upper = self.model.upperPositionLimit.copy()
         self.damping, self.w_rot, self.max_step = damping, w_rot, max_step_rad
-        names = [self.model.names[i] for i in range(1, self.model.njoints)]
-        if tuple(names) != spec.ARM_JOINT_NAMES:
-            raise ConfigError(f"arm IK model joints {names} differ from {spec.ARM_JOINT_NAMES}")
 
     def fk(self, q_arm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(p (3,), R (3, 3)) of the EE in the base frame for arm angles (6,)."""
@@ -287,17 +279,6 @@ class ArmIK:
                 dq *= self.max_step / step
             q = np.clip(q + dq, self.lower, self.upper)
         return q
-
-
-def _quat_to_matrix(q: np.ndarray) -> np.ndarray:
-    x, y, z, w = (float(v) for v in q)
-    return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
-            [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
-            [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)],
-        ]
-    )
 
 
 @dataclass
@@ -440,7 +421,7 @@ class IdealTracker:
             sway = self._sway(self._base_cmd)
             self._vel_sway = prm.sway_vel_mps * sway[:2]
             p_t = p_t + prm.sway_ee_m * sway[2:]
-        r_t = _quat_to_matrix(f[3:7])
+        r_t = quat_to_matrix(f[3:7])
         q_arm = self.data.qpos[self._arm_qpos]
         self._arm_target = self.ik.solve(self._arm_target * 0.5 + q_arm * 0.5, p_t, r_t, c.ik_iters)
         self.data.ctrl[self._arm_act] = self._arm_target

@@ -10,6 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from openheart.contracts import RobotState
+from openheart.rotations import quat_to_matrix, yaw_of_quat
 from planner.kinematics import arm_kinematics
 from planner.observations import (
     ACTION_DIM,
@@ -21,7 +22,6 @@ from planner.observations import (
     heading_rotation,
     proprioception,
 )
-from planner.rotations import quat_to_matrix, yaw_of_quat
 from planner.safe import SafeConfig, SafeFeatures
 
 

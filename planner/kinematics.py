@@ -20,15 +20,10 @@ class PlannerArmKinematics:
     def __init__(self, damping: float = 1e-3, w_rot: float = 0.3) -> None:
         import pinocchio as pin
 
-        from robots.loaders import pinocchio_model
+        from robots.loaders import arm_model
 
-        full = pinocchio_model()
-        q_ref = pin.neutral(full)
-        for n, val in spec.standing_pose().joints_rad.items():
-            q_ref[full.joints[full.getJointId(n)].idx_q] = val
-        lock = [1] + [full.getJointId(n) for n in (*spec.LEG_JOINT_NAMES, *spec.GRIPPER_JOINT_NAMES)]
         self._pin = pin
-        self.model = pin.buildReducedModel(full, sorted(set(lock)), q_ref)
+        self.model = arm_model()
         self.data = self.model.createData()
         self.frame = self.model.getFrameId(spec.EE_FRAME)
         self.lower = self.model.lowerPositionLimit.copy()

@@ -25,7 +25,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, RobotState
-from planner.rotations import quat_to_matrix, rotvec_to_quat
+from openheart.rotations import quat_to_matrix, rotvec_to_quat
 from robots import spec
 
 ACTION_DIM = 10

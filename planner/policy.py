@@ -14,11 +14,11 @@ import torch
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import CheckpointError
+from openheart.rotations import quat_to_matrix
 from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
 from planner.networks import PlannerModel
 from planner.observations import ObsLayout, action_to_command
-from planner.rotations import quat_to_matrix
 
 if TYPE_CHECKING:
     from planner.teacher import Privileged

@@ -14,8 +14,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from openheart.rotations import quat_to_matrix
 from planner.articulated import cuboid_axes
-from planner.rotations import quat_to_matrix
 
 #: Odometry refresh period of the cuboid features [s] (10 Hz).
 REFRESH_PERIOD_S = 0.1

@@ -39,9 +39,9 @@ from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
 from openheart.overrides import apply_overrides
+from openheart.rotations import quat_to_matrix, yaw_of_quat
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS, heading_rotation
-from planner.rotations import quat_to_matrix, yaw_of_quat
 from planner.scripted import HandleFrame, handle_frame
 from robots import spec
 

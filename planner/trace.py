@@ -38,10 +38,10 @@ import numpy as np
 from controllers.gait import GaitConfig, command_speed
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
+from openheart.rotations import yaw_of_quat
 from planner.imitation import TEACHERS, DaggerPlanner
 from planner.observations import action_to_command, heading_rotation
 from planner.policy import LearnedPlanner
-from planner.rotations import yaw_of_quat
 from planner.teacher import FeedbackTeacher, Privileged
 from robots import spec
 

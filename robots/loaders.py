@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from openheart.errors import RobotDescriptionError
 from robots import spec
 from robots.description import build_tree, mjcf_path, urdf_path
 
@@ -22,6 +23,26 @@ def pinocchio_model() -> pin.Model:
     import pinocchio as pin
 
     model = pin.buildModelFromUrdf(str(urdf_path()), pin.JointModelFreeFlyer())
+    return model
+
+
+def arm_model() -> pin.Model:
+    """Pinocchio model of the arm alone: the full robot with its free flyer, legs and fingers
+    locked at the standing pose and the base at the origin, so frames are in the base frame.
+    Its joints are :data:`robots.spec.ARM_JOINT_NAMES`, in that order (a fresh model per call)."""
+    import pinocchio as pin
+
+    full = pinocchio_model()
+    q_ref = pin.neutral(full)
+    for n, val in spec.standing_pose().joints_rad.items():
+        q_ref[full.joints[full.getJointId(n)].idx_q] = val
+    lock = [full.getJointId("root_joint")] + [
+        full.getJointId(n) for n in (*spec.LEG_JOINT_NAMES, *spec.GRIPPER_JOINT_NAMES)
+    ]
+    model = pin.buildReducedModel(full, sorted(set(lock)), q_ref)
+    names = tuple(model.names[i] for i in range(1, model.njoints))
+    if names != spec.ARM_JOINT_NAMES:
+        raise RobotDescriptionError(f"arm model joints {names} differ from {spec.ARM_JOINT_NAMES}")
     return model
 
 

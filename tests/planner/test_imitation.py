@@ -11,10 +11,10 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command
 from openheart.errors import ConfigError
+from openheart.rotations import rotvec_to_quat
 from planner.imitation import DaggerPlanner, Round, fit_actor
 from planner.observations import action_to_command, command_to_action
 from planner.policy import LearnedPlanner
-from planner.rotations import rotvec_to_quat
 
 
 def test_command_to_action_inverts_action_to_command():

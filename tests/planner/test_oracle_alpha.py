@@ -9,9 +9,9 @@ import pytest
 import torch
 
 from openheart.evaluation import run_episode
+from openheart.rotations import quat_to_matrix
 from planner.articulated import procedural_objects
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner, OracleAlphaPlanner
-from planner.rotations import quat_to_matrix
 
 
 def test_only_the_alpha_slice_of_the_actor_input_is_replaced() -> None:

@@ -26,8 +26,8 @@ class _Recorder(FeedbackTeacher):
         self.ee_heading: list[np.ndarray] = []
 
     def act(self, state, perception, prev_close=None):
+        from openheart.rotations import yaw_of_quat
         from planner.observations import heading_rotation
-        from planner.rotations import yaw_of_quat
 
         c = super().act(state, perception, prev_close)
         r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))

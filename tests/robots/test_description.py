@@ -14,7 +14,7 @@ from openheart.world import World
 from robots import spec
 from robots.checks import fk_agreement
 from robots.description import go2_description_dir, parse_go2_urdf
-from robots.loaders import pinocchio_model, placo_robot
+from robots.loaders import arm_model, pinocchio_model, placo_robot
 
 GO2_MASS_KG = 16.085
 
@@ -164,3 +164,29 @@ def test_malformed_number_names_the_file_and_field(tmp_path: Path) -> None:
     ET.ElementTree(root).write(out)
     with pytest.raises(RobotDescriptionError, match=r"go2\.urdf: link base mass is not a number"):
         parse_go2_urdf(out)
+
+
+def test_arm_model_is_the_arm_in_the_base_frame() -> None:
+    """The reduced arm model (the tracker's IK, the planner's kinematics) has the arm's joints in
+    order and puts the EE where the full model does, relative to the base, at any arm angles
+    with the legs and fingers at the standing pose."""
+    arm, full = arm_model(), pinocchio_model()
+    assert tuple(arm.names[i] for i in range(1, arm.njoints)) == spec.ARM_JOINT_NAMES
+    arm_data, full_data = arm.createData(), full.createData()
+    q_full = pin.neutral(full)
+    for n, val in spec.standing_pose().joints_rad.items():
+        q_full[full.joints[full.getJointId(n)].idx_q] = val
+    q_full[:3] = [0.4, -0.2, 0.3]
+    q_full[3:7] = [0.0, 0.0, np.sin(0.35), np.cos(0.35)]
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        q_arm = rng.uniform(arm.lowerPositionLimit, arm.upperPositionLimit)
+        for n, val in zip(spec.ARM_JOINT_NAMES, q_arm, strict=True):
+            q_full[full.joints[full.getJointId(n)].idx_q] = val
+        pin.framesForwardKinematics(arm, arm_data, q_arm)
+        pin.framesForwardKinematics(full, full_data, q_full)
+        base = full_data.oMf[full.getFrameId(spec.BASE_FRAME)]
+        ee_full = base.actInv(full_data.oMf[full.getFrameId(spec.EE_FRAME)])
+        ee_arm = arm_data.oMf[arm.getFrameId(spec.EE_FRAME)]
+        np.testing.assert_allclose(ee_arm.translation, ee_full.translation, atol=1e-9)
+        np.testing.assert_allclose(ee_arm.rotation, ee_full.rotation, atol=1e-9)
