@@ -250,22 +250,7 @@ def _side_door(
         preload=_mm(d.uniform(0.02, 0.1)),
         armature=0.01,
     )
-    return ObjectParams(
-        **common,
-        mount=mount,
-        width_m=_mm(width),
-        height_m=_mm(height),
-        thickness_m=thickness,
-        bottom_m=_mm(bottom),
-        depth_m=_mm(depth),
-        body_bottom_m=_mm(bottom),
-        body_top_m=_mm(bottom + height),
-        face_margin_m=0.0,
-        mass_kg=_mm(mass),
-        joint=joint,
-        handle=handle,
-        **_colours(d),
-    )
+    return _door(d, common, mount, width, height, thickness, bottom, depth, mass, joint, handle)
 
 
 def _flap_door(
@@ -302,6 +287,24 @@ def _flap_door(
         preload=_mm(d.uniform(0.0, 0.05) if direction == "up" else d.uniform(0.08, 0.18)),
         armature=0.01,
     )
+    return _door(d, common, mount, width, height, thickness, bottom, depth, mass, joint, handle)
+
+
+def _door(
+    d: Draw,
+    common: dict[str, Any],
+    mount: str,
+    width: float,
+    height: float,
+    thickness: float,
+    bottom: float,
+    depth: float,
+    mass: float,
+    joint: JointParams,
+    handle: HandleParams,
+) -> ObjectParams:
+    """A hinged door's parameters: the cabinet body spans the door, with no face margin (its
+    colours are the last draws, as for every object)."""
     return ObjectParams(
         **common,
         mount=mount,
