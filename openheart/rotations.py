@@ -42,4 +42,4 @@ def axis_angle_matrix(axis: np.ndarray, angle: float) -> np.ndarray:
     """Rodrigues: rotation by ``angle`` [rad] about the unit ``axis``."""
     a = axis / np.linalg.norm(axis)
     k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
-    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
+    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)

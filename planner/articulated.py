@@ -30,6 +30,7 @@ import mujoco
 import numpy as np
 
 from openheart.errors import ConfigError, ObjectFileError
+from openheart.rotations import axis_angle_matrix
 from openheart.world import is_descendant
 from robots import spec
 
@@ -184,18 +185,12 @@ def xi_norm(obj: Articulated, q_joint: float) -> float:
     return float(np.clip(obj.open_sign * (q_joint - obj.q_closed) / (hi - lo), 0.0, 1.0))
 
 
-def _axis_angle(axis: np.ndarray, angle: float) -> np.ndarray:
-    a = axis / np.linalg.norm(axis)
-    k = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
-    return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
-
-
 def motion_of(obj: Articulated, data: mujoco.MjData, idx: JointIndex) -> tuple[np.ndarray, np.ndarray]:
     """(R (3, 3), t (3,)): the rigid motion of the moving body since the closed pose (world frame)."""
     q = float(data.qpos[idx.qpos]) - obj.q_closed
     axis = np.array(data.xaxis[idx.joint])
     if obj.joint_type == REVOLUTE:
-        rot = _axis_angle(axis, q)
+        rot = axis_angle_matrix(axis, q)
         anchor = np.array(data.xanchor[idx.joint])
         return rot, anchor - rot @ anchor
     return np.eye(3), axis / np.linalg.norm(axis) * q
