@@ -39,7 +39,7 @@ def rotvec_to_quat(r: np.ndarray) -> np.ndarray:
 
 
 def axis_angle_matrix(axis: np.ndarray, angle: float) -> np.ndarray:
-    """Rodrigues: rotation by ``angle`` [rad] about the unit ``axis``."""
+    """Rodrigues: rotation by ``angle`` [rad] about ``axis`` (any length, normalised here)."""
     a = axis / np.linalg.norm(axis)
     k = np.array([[0.0, -a[2], a[1]], [a[2], 0.0, -a[0]], [-a[1], a[0], 0.0]])
     return np.eye(3) + np.sin(angle) * k + (1 - np.cos(angle)) * (k @ k)
