@@ -15,25 +15,14 @@ import pinocchio as pin
 from scipy.spatial.transform import Rotation
 
 from openheart.contracts import RobotState
+from openheart.rotations import rot_z, yaw_of_quat
 from robots import spec
 from robots.loaders import pinocchio_model
 
 
-def yaw_of_quat_xyzw(quat_xyzw: np.ndarray) -> float:
-    """Yaw [rad] of a rotation given as an xyzw quaternion (ZYX Euler convention)."""
-    x, y, z, w = quat_xyzw
-    return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
-
-
-def rot_z(yaw_rad: float) -> np.ndarray:
-    """(3, 3) rotation about world z by ``yaw_rad``."""
-    c, s = np.cos(yaw_rad), np.sin(yaw_rad)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 def T_world_heading(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(R (3, 3), p (3,)) of the heading frame in the world for a Pinocchio ``q`` (27,)."""
-    return rot_z(yaw_of_quat_xyzw(q[3:7])), np.array(q[:3], dtype=np.float64)
+    return rot_z(yaw_of_quat(q[3:7])), np.array(q[:3], dtype=np.float64)
 
 
 def heading_to_world(q: np.ndarray, p_heading: np.ndarray, quat_heading_xyzw: np.ndarray) -> pin.SE3:

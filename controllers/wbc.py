@@ -49,8 +49,8 @@ import placo
 
 from controllers.gait import GaitConfig, TrotScheduler, command_speed, foothold, swing_reference
 from controllers.gripper import GripperConfig, gripper_force
-from controllers.kinematics import rot_z, yaw_of_quat_xyzw
 from openheart.contracts import N_ACTUATORS, Command, JointCommand, RobotState
+from openheart.rotations import rot_z, yaw_of_quat
 from openheart.world import PHYSICS_DT_S
 from robots import spec
 from robots.loaders import placo_robot, standing_configuration
@@ -321,7 +321,7 @@ class WholeBodyQP:
         """Start from ``state``: the trunk reference is the measured pose, the gait stands."""
         self._scheduler.reset()
         self._p_ref = state.q[:3].copy()
-        self._yaw_ref = yaw_of_quat_xyzw(state.q[3:7])
+        self._yaw_ref = yaw_of_quat(state.q[3:7])
         self._stance[:] = True
         self._touched[:] = False
         self._robot.state.q = state.q

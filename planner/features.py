@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from openheart.contracts import RobotState
-from openheart.rotations import quat_to_matrix, yaw_of_quat
+from openheart.rotations import quat_to_matrix, rot_z, yaw_of_quat
 from planner.kinematics import arm_kinematics
 from planner.observations import (
     ACTION_DIM,
@@ -19,7 +19,6 @@ from planner.observations import (
     History,
     ObsLayout,
     action_to_command,
-    heading_rotation,
     proprioception,
 )
 from planner.safe import SafeConfig, SafeFeatures
@@ -50,7 +49,7 @@ class FeatureBuilder:
         """EE (p (3,), R (3, 3)) in the heading frame, from the arm angles and the base attitude."""
         p_b, r_b = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
         r_wb = quat_to_matrix(state.base_quat_xyzw)
-        r_hw = heading_rotation(yaw_of_quat(state.base_quat_xyzw)).T
+        r_hw = rot_z(yaw_of_quat(state.base_quat_xyzw)).T
         r = r_hw @ r_wb
         self._p_ee_base = p_b
         return r @ p_b, r @ r_b
@@ -62,7 +61,7 @@ class FeatureBuilder:
         r = quat_to_matrix(cmd.ee_quat_xyzw)
         # Heading-frame command -> base frame (differs only by the trunk's roll/pitch).
         r_wb = quat_to_matrix(state.base_quat_xyzw)
-        r_bh = r_wb.T @ heading_rotation(yaw_of_quat(state.base_quat_xyzw))
+        r_bh = r_wb.T @ rot_z(yaw_of_quat(state.base_quat_xyzw))
         self.arm_targets = self.kin.targets(state.joint_pos[ARM_Q_IN_JOINTS[:6]], r_bh @ cmd.ee_pos_m, r_bh @ r)
 
     def observe(

@@ -94,11 +94,6 @@ def command_vector(action: np.ndarray) -> np.ndarray:
     )
 
 
-def heading_rotation(yaw: float) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 def proprioception(
     state: RobotState,
     arm_targets: np.ndarray,

@@ -39,9 +39,9 @@ from scipy.spatial.transform import Rotation
 
 from openheart.contracts import DEFAULT_EE_POS_M, Command, ObjectPerception, RobotState
 from openheart.overrides import apply_overrides
-from openheart.rotations import quat_to_matrix, yaw_of_quat
+from openheart.rotations import quat_to_matrix, rot_z, yaw_of_quat
 from planner.kinematics import arm_kinematics
-from planner.observations import ARM_Q_IN_JOINTS, heading_rotation
+from planner.observations import ARM_Q_IN_JOINTS
 from planner.scripted import HandleFrame, handle_frame
 from robots import spec
 
@@ -232,7 +232,7 @@ class FeedbackTeacher:
 
         # The state's odometry, fresher than the perception's 10 Hz copy of it.
         yaw = yaw_of_quat(state.base_quat_xyzw)
-        r_wh = heading_rotation(yaw)
+        r_wh = rot_z(yaw)
         base = np.asarray(state.base_pos_world, dtype=float)
         ee = self.ee_world(state)
         finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))

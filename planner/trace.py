@@ -38,9 +38,9 @@ import numpy as np
 from controllers.gait import GaitConfig, command_speed
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
-from openheart.rotations import yaw_of_quat
+from openheart.rotations import rot_z, yaw_of_quat
 from planner.imitation import TEACHERS, DaggerPlanner
-from planner.observations import action_to_command, heading_rotation
+from planner.observations import action_to_command
 from planner.policy import LearnedPlanner
 from planner.teacher import FeedbackTeacher, Privileged
 from robots import spec
@@ -127,7 +127,7 @@ class TracingPlanner(DaggerPlanner):
             d = float(np.linalg.norm(ee - self._priv.handle_centre))
             teacher_close = bool(self.labels[-1][9] > 0)
             gap = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
-            r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))
+            r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
             base = np.asarray(state.base_pos_world)
             lead = base + r_wh @ np.asarray(cmd.ee_pos_m) - ee
             label_lead = base + r_wh @ np.asarray(action_to_command(self.labels[-1]).ee_pos_m) - ee

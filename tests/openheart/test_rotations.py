@@ -7,7 +7,7 @@ import math
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from openheart.rotations import axis_angle_matrix, quat_to_matrix, rotvec_to_quat, yaw_of_quat, yaw_quat
+from openheart.rotations import axis_angle_matrix, quat_to_matrix, rot_z, rotvec_to_quat, yaw_of_quat, yaw_quat
 
 
 def test_quat_to_matrix_matches_scipy() -> None:
@@ -36,3 +36,9 @@ def test_axis_angle_matrix_matches_scipy_for_any_axis_length() -> None:
         np.testing.assert_allclose(
             axis_angle_matrix(axis, angle), Rotation.from_rotvec(unit * angle).as_matrix(), atol=1e-12
         )
+
+
+def test_rot_z_is_the_yaw_quaternions_rotation() -> None:
+    for yaw in (-2.5, 0.0, 0.7, 4.0):
+        np.testing.assert_allclose(rot_z(yaw), quat_to_matrix(yaw_quat(yaw)), atol=1e-12)
+        np.testing.assert_allclose(rot_z(yaw), Rotation.from_euler("z", yaw).as_matrix(), atol=1e-12)

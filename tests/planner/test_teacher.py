@@ -26,11 +26,10 @@ class _Recorder(FeedbackTeacher):
         self.ee_heading: list[np.ndarray] = []
 
     def act(self, state, perception, prev_close=None):
-        from openheart.rotations import yaw_of_quat
-        from planner.observations import heading_rotation
+        from openheart.rotations import rot_z, yaw_of_quat
 
         c = super().act(state, perception, prev_close)
-        r_wh = heading_rotation(yaw_of_quat(state.base_quat_xyzw))
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         self.modes.append(self.mode)
         self.commands.append(c)
         self.ee_heading.append(r_wh.T @ (self.ee_world(state) - state.base_pos_world))
