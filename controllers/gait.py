@@ -62,6 +62,11 @@ class GaitConfig:
     def swing_s(self) -> float:
         return (1.0 - self.duty) * self.period_s
 
+    def trots(self, base_vel: np.ndarray) -> bool:
+        """Whether the base command (vx, vy, yaw rate) makes the robot trot: its
+        :func:`command_speed` is over ``start_speed`` (below it the robot stands on four feet)."""
+        return command_speed(base_vel) > self.start_speed
+
 
 def command_speed(base_vel: np.ndarray) -> float:
     """The base command's norm the trot starts on (:attr:`GaitConfig.start_speed`):

@@ -32,7 +32,7 @@ import mujoco
 import numpy as np
 from scipy.spatial.transform import Rotation
 
-from controllers.gait import GaitConfig, command_speed
+from controllers.gait import GaitConfig
 from openheart.contracts import Command, RobotState
 from openheart.errors import ConfigError
 from openheart.rotations import quat_to_matrix
@@ -58,8 +58,8 @@ _FINGER_OPEN_M, _FINGER_CLOSED_M = 0.057, 0.021
 #: from :class:`IdealConfig` (``base_force_n``, ``base_torque_nm``).
 _BASE_KV_LIN, _BASE_FORCE_N = 3000.0, 250.0  # [N s/m], [N]
 _BASE_KV_YAW, _BASE_TORQUE_NM = 400.0, 80.0  # [N m s/rad], [N m]
-#: The legged robot trots while its base command is over this norm (:func:`command_speed`).
-_TROT_START_SPEED = GaitConfig().start_speed
+#: The legged robot's gait: the sway runs while its base command would make it trot.
+_GAIT = GaitConfig()
 #: Trunk mass standing in for the removed legs [kg] (Go2 total 15 kg).
 _TRUNK_MASS_KG = 15.0
 
@@ -398,7 +398,7 @@ class IdealTracker:
         """Advance the trot clock while ``base_cmd`` (vx, vy, yaw rate) walks; the sway's unit
         signal (5,) now (zeros while standing)."""
         c = self.config
-        if command_speed(base_cmd) <= _TROT_START_SPEED:
+        if not _GAIT.trots(base_cmd):
             return np.zeros(5)
         self._trot_phi = (self._trot_phi + c.control_dt_s / c.trot_period_s) % 1.0
         return np.sin(2 * np.pi * self._trot_phi + self._params.sway_phase)

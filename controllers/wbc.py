@@ -47,7 +47,7 @@ import numpy as np
 import pinocchio as pin
 import placo
 
-from controllers.gait import GaitConfig, TrotScheduler, command_speed, foothold, swing_reference
+from controllers.gait import GaitConfig, TrotScheduler, foothold, swing_reference
 from controllers.gripper import GripperConfig, gripper_force
 from openheart.contracts import N_ACTUATORS, Command, JointCommand, RobotState
 from openheart.rotations import rot_z, yaw_of_quat
@@ -451,7 +451,7 @@ class WholeBodyQP:
         cmd_v = command.base_vel
         wz = float(cmd_v[2])
 
-        self._scheduler.advance(dt, command_speed(cmd_v) > cfg.gait.start_speed)
+        self._scheduler.advance(dt, cfg.gait.trots(cmd_v))
         walking = self._scheduler.walking
 
         # Trunk reference: the command integrated, held within reach of the measured trunk.

@@ -35,7 +35,7 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
-from controllers.gait import GaitConfig, command_speed
+from controllers.gait import GaitConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.rotations import rot_z, yaw_of_quat
@@ -51,8 +51,8 @@ FINAL_STEPS = 250
 HOOKED_ON_HANDLE = 0.1
 #: The teachers that can shadow an actor (they read the privileged facts a trace reports).
 FEEDBACK_TEACHERS = tuple(t for t in TEACHERS if t.startswith("feedback"))
-#: Base command norm above which the legged robot trots (the gait's default).
-_TROT_START_SPEED = GaitConfig().start_speed
+#: Whether a base command makes the legged robot trot (the gait's default start speed).
+trots = GaitConfig().trots
 #: The outcome classes of :func:`classify`, in order.
 OUTCOMES = ("opened", "never_closed", "closed_no_pull", "hooked", "grasped_short")
 
@@ -154,12 +154,6 @@ class TracingPlanner(DaggerPlanner):
                 )
             )
         return cmd
-
-
-def trots(base_vel: np.ndarray) -> bool:
-    """Whether the base command (vx, vy, yaw rate) starts the legged robot's trot
-    (``controllers.gait.GaitConfig.start_speed``: below it the robot stands on four feet)."""
-    return command_speed(base_vel) > _TROT_START_SPEED
 
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:

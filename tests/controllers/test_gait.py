@@ -68,3 +68,11 @@ def test_command_speed_adds_the_yaw_rate_at_a_30_cm_lever() -> None:
     assert command_speed(np.array([0.3, 0.4, 0.0])) == pytest.approx(0.5)
     assert command_speed(np.array([0.0, 0.0, -1.0])) == pytest.approx(0.3)
     assert command_speed(np.array([0.03, 0.04, 0.5])) == pytest.approx(0.2)
+
+
+def test_trots_above_the_configs_own_start_speed() -> None:
+    slow, fast = GaitConfig(start_speed=0.03), GaitConfig(start_speed=0.2)
+    v = np.array([0.1, 0.0, 0.0])
+    assert slow.trots(v) and not fast.trots(v)
+    assert not slow.trots(np.zeros(3)) and not slow.trots(np.array([0.0, 0.0, 0.09]))  # 0.027 < 0.03
+    assert fast.trots(np.array([0.0, 0.0, 0.7]))  # 0.21 > 0.2
