@@ -16,7 +16,7 @@ import mujoco
 import numpy as np
 
 from controllers.ideal import ArmIK, IdealConfig, IdealTracker, blend_trunk_limits
-from openheart.contracts import RobotState
+from openheart.contracts import ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.world import FloorWrench
 from planner.articulated import (
@@ -30,9 +30,10 @@ from planner.articulated import (
     xi_norm,
 )
 from planner.features import FeatureBuilder
-from planner.observations import action_to_command, command_vector
+from planner.observations import action_to_command, command_to_action, command_vector
 from planner.rewards import RewardInputs, compute_rewards, reward_table
 from planner.safe import SafeConfig
+from planner.teacher import FeedbackTeacher, privileged_view
 from robots import spec
 
 #: Opening above which the object counts as "opening" (ArtIEst proprioceptive loss on).
@@ -71,6 +72,11 @@ class EnvConfig:
     push_grace_s: how long the filtered wrench must stay over the limit [s].
     safe: SAFE settings.
     ideal: idealised tracker settings.
+    teacher_labels: with every observation, also give the state-feedback teacher's action for
+        it (:class:`planner.teacher.FeedbackTeacher` with privileged facts, as DAgger's labels),
+        for a PPO that keeps the teacher in its loss (kickstarting, ``PPOConfig.kickstart_coef``).
+    teacher_grasp_weight: weight of the teacher's reach and close labels in that loss (the
+        steps that need precision; DAgger's ``--grasp-weight``); the others weigh 1.
     """
 
     episode_s: float = 15.0
@@ -87,6 +93,8 @@ class EnvConfig:
     push_grace_s: float = 0.1
     safe: SafeConfig = field(default_factory=SafeConfig)
     ideal: IdealConfig = field(default_factory=IdealConfig)
+    teacher_labels: bool = False
+    teacher_grasp_weight: float = 5.0
 
     def __post_init__(self) -> None:
         if self.collision_termination not in COLLISION_TERMINATION:
@@ -99,6 +107,8 @@ class EnvConfig:
             raise ConfigError(f"push limits must be > 0, got {self.push_force_n} N, {self.push_cop_m} m")
         if self.push_filter_s < 0 or self.push_grace_s < 0:
             raise ConfigError("push_filter_s and push_grace_s must be >= 0")
+        if self.teacher_grasp_weight <= 0:
+            raise ConfigError(f"teacher_grasp_weight must be > 0, got {self.teacher_grasp_weight}")
 
     @property
     def max_steps(self) -> int:
@@ -273,6 +283,15 @@ class OpeningEnv:
         self._state: RobotState
         #: Opening-direction probabilities for the next resets (None: uniform over the objects).
         self.direction_p: dict[str, float] | None = None
+        #: With ``cfg.teacher_labels``: the teacher, its action (10,) for the latest observation
+        #: and that action's weight (:attr:`EnvConfig.teacher_grasp_weight` while reaching or
+        #: closing, else 1).
+        self.teacher = FeedbackTeacher() if cfg.teacher_labels else None
+        self.label = np.zeros(10, np.float32)
+        self.label_weight = 1.0
+        self._sent_close = False
+        #: The report (``info['episode']``) of the last episode that ended.
+        self.last_episode: dict[str, object] | None = None
 
     def _sim_for(self, obj: Articulated) -> ObjectSim:
         if obj.name not in self._sims:
@@ -310,6 +329,13 @@ class OpeningEnv:
         self.stats = EpisodeStats(reward_terms={k: 0.0 for k in self.table})
         c0 = command_vector(np.zeros(10))
         self._cmds = [c0, c0]
+        self._sent_close = False
+        if self.teacher is not None:
+            obj = self.sim.obj
+            pos, _ = self.sim.tracker.base_pose()
+            seen = ObjectPerception(obj.handle_corners_world, obj.panel_corners_world, pos, state.base_quat_xyzw)
+            self.teacher.reset(state, seen, 0)
+            self._perception = seen
         return self._observe_now(self.sim.contacts())
 
     def _observe_now(self, contacts: tuple[bool, bool, bool, bool]) -> np.ndarray:
@@ -334,7 +360,19 @@ class OpeningEnv:
             "contact": np.array([1.0 if grip else 0.0]),
             "privileged": np.concatenate([alpha_b, handle_b - ee_b, [xi], [float(left and right)], [float(grip)]]),
         }
-        return self.features.observe(state, pos, state.base_quat_xyzw, priv)[0]
+        obs = self.features.observe(state, pos, state.base_quat_xyzw, priv)[0]
+        if self.teacher is not None:
+            self._label_now(state)
+        return obs
+
+    def _label_now(self, state: RobotState) -> None:
+        """The teacher's action for the current state (it reads the gripper command last sent)."""
+        assert self.teacher is not None
+        s = self.sim
+        self.teacher.see_privileged(privileged_view(s.obj, s.tracker.data, s.joint, s.grasp))
+        cmd = self.teacher.act(state, self._perception, prev_close=self._sent_close)
+        self.label = command_to_action(cmd)[0].astype(np.float32)
+        self.label_weight = self.cfg.teacher_grasp_weight if self.teacher.mode in ("reach", "close") else 1.0
 
     def step(self, action: np.ndarray) -> tuple[np.ndarray, float, bool, bool, dict[str, object]]:
         """(obs, reward, done, time_out, info); ``info['episode']`` is set when an episode ends."""
@@ -343,6 +381,7 @@ class OpeningEnv:
         state0 = self._state
         cmd = action_to_command(action, seq=self.step_count, stamp_s=float(tr.data.time))
         tr.step(cmd)
+        self._sent_close = cmd.gripper_close
         self.features.record_action(action, state0)
         self.step_count += 1
         d = tr.data
@@ -386,6 +425,7 @@ class OpeningEnv:
                 "push_terminated": float(pushed and terminated),
                 **{f"rew_{k}": v for k, v in st.reward_terms.items()},
             }
+            self.last_episode = info["episode"]  # type: ignore[assignment]
             obs = self.reset()
         else:
             obs = self._observe_now(contacts)
@@ -421,6 +461,13 @@ class BatchEnv:
         ik = ArmIK()
         self.envs = [OpeningEnv(objects, cfg, seed * 1000 + i, ik) for i in range(num_envs)]
         self.layout = self.envs[0].features.layout
+
+    def labels(self) -> tuple[np.ndarray, np.ndarray] | None:
+        """The teacher's actions (num_envs, 10) for the latest observations and their weights
+        (num_envs,), with ``EnvConfig.teacher_labels``; else None."""
+        if self.envs[0].teacher is None:
+            return None
+        return np.stack([e.label for e in self.envs]), np.array([e.label_weight for e in self.envs], np.float32)
 
     def reset(self) -> np.ndarray:
         # Spread the episodes' phases so resets do not all happen on the same step.

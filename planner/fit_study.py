@@ -36,7 +36,7 @@ from __future__ import annotations
 import argparse
 import json
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import numpy as np
@@ -44,15 +44,11 @@ import torch
 
 from openheart.contracts import DEFAULT_EE_POS_M
 from openheart.errors import ConfigError
-from planner.config import load_config
+from planner.config import load_config, save_config
 from planner.imitation import fit_actor, pool_loss
-from planner.networks import EE_POSE_IN_PROPRIO, EmpiricalNormalizer, mlp
+from planner.networks import EE_POS_IN_ACTOR_IN, EEResidualActor, EmpiricalNormalizer, mlp
 from planner.observations import ACTION_DIM, EE_POS_SCALE_M, HISTORY_LEN, PROPRIO_DIM
 from planner.policy import LearnedPlanner
-
-#: The measured EE position (heading frame) inside the actor's input, which starts with the
-#: normalised proprioception.
-EE_POS_IN_ACTOR_IN = slice(EE_POSE_IN_PROPRIO.start, EE_POSE_IN_PROPRIO.start + 3)
 
 
 @dataclass(frozen=True)
@@ -65,6 +61,7 @@ class FitSetting:
     pull_weight: float | None = None  # None: the weights as saved
     actor_hidden: tuple[int, ...] | None = None  # None: the initial actor, warm
     history_lags: tuple[int, ...] = ()  # history taps (a fresh actor)
+    ee_residual: bool = False  # the actor's EE outputs offset from the measured EE (EEResidualActor)
 
     @classmethod
     def parse(cls, text: str) -> FitSetting:
@@ -72,12 +69,14 @@ class FitSetting:
         try:
             if len(parts) < 2:
                 raise ValueError(text)
-            cosine, batch, warmup, pull = False, None, None, None
+            cosine, batch, warmup, pull, residual = False, None, None, None, False
             hidden: tuple[int, ...] | None = None
             lags: tuple[int, ...] | None = None
             for extra in parts[2:]:
                 if extra == "cos" and not cosine:
                     cosine = True
+                elif extra == "r" and not residual:
+                    residual = True
                 elif extra.startswith("b") and batch is None:
                     batch = int(extra[1:])
                 elif extra.startswith("w") and warmup is None:
@@ -90,10 +89,10 @@ class FitSetting:
                     lags = tuple(int(k) for k in extra[1:].split("-"))
                 else:
                     raise ValueError(text)
-            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull, hidden, lags or ())
+            s = cls(int(parts[0]), float(parts[1]), cosine, batch, warmup or 0.0, pull, hidden, lags or (), residual)
         except ValueError as e:
             raise ConfigError(
-                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...], "
+                f"fit setting {text!r}: expected EPOCHS:LR[:cos][:r][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...], "
                 "e.g. 20:1e-2:cos or 10:1e-2:cos:b256:w0.05"
             ) from e
         bad_pull = s.pull_weight is not None and not s.pull_weight > 0
@@ -222,7 +221,10 @@ def study(
     batch: int = 1024,
     seed: int = 0,
     eval_round: int | None = None,
+    save_dir: Path | None = None,
 ) -> list[dict[str, object]]:
+    """Fit each setting; with ``save_dir``, setting k's fitted model is saved as a planner
+    checkpoint ``save_dir/setting_k/student.pt`` (with its config), for ``openheart eval``."""
     x, y, w = load_pool(run_dir, rounds)
     needs_pull = eval_round is not None or any(s.pull_weight is not None for s in settings)
     pw = run_pull_weight(run_dir) if needs_pull else 1.0
@@ -246,6 +248,9 @@ def study(
         if s.actor_hidden is not None or s.history_lags:
             hidden = model.cfg.actor_hidden if s.actor_hidden is None else s.actor_hidden
             model.actor = mlp(xs.shape[1], hidden, ACTION_DIM)
+        if s.ee_residual and not model.cfg.ee_residual:
+            # The initial actor's layers, its EE outputs now read as offsets from the measured EE.
+            model.actor = EEResidualActor(model.actor, model.normalizer)  # type: ignore[arg-type]
         actor = model.actor
         t0 = time.time()
         b = batch if s.batch is None else s.batch
@@ -260,6 +265,7 @@ def study(
             "pull_weight": s.pull_weight,
             "actor_hidden": None if s.actor_hidden is None else list(s.actor_hidden),
             "history_lags": list(s.history_lags),
+            "ee_residual": s.ee_residual,
             "samples": len(x),
             **fit,
         }
@@ -270,6 +276,16 @@ def study(
                 **pull_metrics(actor, model.normalizer, *held_s, pull_weight=pw),
             }
         row["wall_s"] = round(time.time() - t0, 1)
+        if save_dir is not None:
+            if s.actor_hidden is not None or s.history_lags:
+                raise ConfigError("--save-dir saves warm actors only (no :a or :h settings)")
+            cfg = load_config(init.parent / "config.json")
+            cfg = replace(cfg, model=replace(cfg.model, ee_residual=cfg.model.ee_residual or s.ee_residual))
+            dst = save_dir / f"setting_{len(out)}" / "student.pt"
+            dst.parent.mkdir(parents=True, exist_ok=True)
+            torch.save({"model": model.state_dict(), "iteration": 0}, dst)
+            save_config(cfg, dst.parent / "config.json")
+            row["checkpoint"] = str(dst)
         print(json.dumps(row), flush=True)
         out.append(row)
     return out
@@ -310,13 +326,14 @@ def main(argv: list[str] | None = None) -> None:
         "--settings",
         nargs="+",
         default=[],
-        help="EPOCHS:LR[:cos][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...]",
+        help="EPOCHS:LR[:cos][:r][:bBATCH][:wWARMUP][:pWEIGHT][:aH1-H2-...][:hK1-K2-...]",
     )
     p.add_argument("--batch", type=int, default=1024, help="mini-batch size of settings without :bBATCH")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--eval-round", type=int, default=None, help="report the fitted actor's pull on this round's samples"
     )
+    p.add_argument("--save-dir", type=Path, default=None, help="save each fitted model as a planner checkpoint here")
     p.add_argument(
         "--check-fits",
         action="store_true",
@@ -328,7 +345,8 @@ def main(argv: list[str] | None = None) -> None:
         return
     if not a.settings:
         p.error("--settings is required (or --check-fits)")
-    study(a.init, a.run_dir, a.rounds, [FitSetting.parse(s) for s in a.settings], a.batch, a.seed, a.eval_round)
+    settings = [FitSetting.parse(s) for s in a.settings]
+    study(a.init, a.run_dir, a.rounds, settings, a.batch, a.seed, a.eval_round, a.save_dir)
 
 
 if __name__ == "__main__":

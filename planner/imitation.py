@@ -74,7 +74,7 @@ from openheart.overrides import apply_overrides
 from planner.config import save_config
 from planner.networks import with_history_taps
 from planner.observations import PROPRIO_GROUPS, action_to_command, command_to_action
-from planner.policy import LearnedPlanner
+from planner.policy import LearnedPlanner, OracleAlphaPlanner
 from planner.scripted import ScriptedPlanner
 from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig, with_overrides
 
@@ -141,6 +141,8 @@ class DaggerPlanner:
         """Simulator facts for the feedback teacher (the student never sees them)."""
         if isinstance(self.expert, FeedbackTeacher):
             self.expert.see_privileged(priv)
+        if isinstance(self.student, OracleAlphaPlanner):
+            self.student.see_privileged(priv)
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.student.observation(state, perception)
@@ -156,7 +158,7 @@ class DaggerPlanner:
         self.weights.append(
             self.grasp_weight if mode in ("reach", "close") else self.pull_weight if mode == "pull" else 1.0
         )
-        own = self.student.decide(obs)
+        own = self.student.decide(obs, alpha=self.student.actor_alpha(state))
         self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
         self.clipped += int(clipped)
@@ -277,9 +279,10 @@ def _init(
     pull_weight: float = 1.0,
     teacher_set: tuple[str, ...] = (),
     tracker_set: tuple[str, ...] = (),
+    oracle_alpha: bool = False,
 ) -> None:
     torch.set_num_threads(1)
-    student = LearnedPlanner.from_checkpoint(checkpoint)
+    student = (OracleAlphaPlanner if oracle_alpha else LearnedPlanner).from_checkpoint(checkpoint)
     planner = DaggerPlanner(student, beta, teacher, teacher_set)
     planner.grasp_weight, planner.pull_weight = grasp_weight, pull_weight
     _w.update(planner=planner, objs=load_objects(split, extra), tracker_set=tracker_set)
@@ -318,6 +321,7 @@ def collect(
     pull_weight: float = 1.0,
     teacher_set: tuple[str, ...] = (),
     tracker_set: tuple[str, ...] = (),
+    oracle_alpha: bool = False,
 ) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
     whose annotation files ``extra`` names; ``tracker_set``: overrides of the idealised
@@ -333,7 +337,18 @@ def collect(
     with mp.get_context("spawn").Pool(
         workers,
         _init,
-        (str(checkpoint), rnd.beta, split, teacher, grasp_weight, extra, pull_weight, teacher_set, tracker_set),
+        (
+            str(checkpoint),
+            rnd.beta,
+            split,
+            teacher,
+            grasp_weight,
+            extra,
+            pull_weight,
+            teacher_set,
+            tracker_set,
+            oracle_alpha,
+        ),
     ) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
@@ -505,6 +520,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "actor_history_lags": [],
     "actor_history_groups": None,
     "tracker_set": [],
+    "oracle_alpha": False,
 }
 
 
@@ -573,6 +589,7 @@ def run(
     history_lags: tuple[int, ...] = (),
     history_groups: tuple[str, ...] | None = None,
     tracker_set: tuple[str, ...] = (),
+    oracle_alpha: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -596,7 +613,12 @@ def run(
     The run's config, ``out_dir/round_0/config.json``, records them.
 
     ``tracker_set``: ``FIELD=VALUE`` overrides of the idealised tracker's ``IdealConfig`` in the
-    ``ideal`` rounds (``--tracker-set trot_sway_vel_mps=0.04,0.09``)."""
+    ``ideal`` rounds (``--tracker-set trot_sway_vel_mps=0.04,0.09``).
+
+    ``oracle_alpha``, a diagnostic: the student's actor sees the true alpha in place of ArtIEst's
+    ``alpha_mix`` while it acts and in its samples (:class:`planner.policy.OracleAlphaPlanner`),
+    so the fit learns to rely on it; evaluate such a student with ``openheart eval
+    --oracle-alpha``. What it opens bounds what a perfect ArtIEst would give this recipe."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     apply_overrides(IdealConfig(), tracker_set, "tracker")  # and a bad --tracker-set
@@ -626,6 +648,7 @@ def run(
         "actor_history_lags": list(history_lags),
         "actor_history_groups": None if history_groups is None else list(history_groups),
         "tracker_set": list(tracker_set),
+        "oracle_alpha": oracle_alpha,
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -665,7 +688,18 @@ def run(
             extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
         fresh_names = {Path(q).stem for q in extra}
         data = collect(
-            ckpt, rnd, split, seed + k, workers, teacher, grasp_weight, extra, pull_weight, teacher_set, tracker_set
+            ckpt,
+            rnd,
+            split,
+            seed + k,
+            workers,
+            teacher,
+            grasp_weight,
+            extra,
+            pull_weight,
+            teacher_set,
+            tracker_set,
+            oracle_alpha,
         )
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
@@ -828,6 +862,12 @@ def main(argv: list[str] | None = None) -> None:
         help="feedback: state-feedback teacher (planner.teacher); feedback-regrasp: the same, letting go of a "
         "stalled pull to grasp again; scripted: the phase-clock scripted planner",
     )
+    p.add_argument(
+        "--oracle-alpha",
+        action="store_true",
+        help="diagnostic: the student's actor sees the true alpha in place of ArtIEst's alpha_mix "
+        "(evaluate it with openheart eval --oracle-alpha)",
+    )
     a = p.parse_args(argv)
     run(
         a.init,
@@ -855,6 +895,7 @@ def main(argv: list[str] | None = None) -> None:
         tuple(a.actor_history_lags),
         None if a.actor_history_groups is None else tuple(a.actor_history_groups),
         tuple(a.tracker_set),
+        a.oracle_alpha,
     )
 
 

@@ -21,11 +21,23 @@ from dataclasses import dataclass, field, replace
 import torch
 from torch import nn
 
-from planner.observations import ACTION_DIM, HISTORY_LEN, PRIVILEGED_DIM, PROPRIO_DIM, PROPRIO_GROUPS, ObsLayout
+from openheart.contracts import DEFAULT_EE_POS_M
+from planner.observations import (
+    ACTION_DIM,
+    EE_POS_SCALE_M,
+    HISTORY_LEN,
+    PRIVILEGED_DIM,
+    PROPRIO_DIM,
+    PROPRIO_GROUPS,
+    ObsLayout,
+)
 
 ARTIEST_MODES = ("gated", "mono", "ext_only")
 #: EE position (3) + rotation columns (6) inside the proprioception vector.
 EE_POSE_IN_PROPRIO = slice(30, 39)
+#: The measured EE position (heading frame) inside the actor's input, which starts with the
+#: normalised proprioception.
+EE_POS_IN_ACTOR_IN = slice(EE_POSE_IN_PROPRIO.start, EE_POSE_IN_PROPRIO.start + 3)
 
 
 def mlp(n_in: int, hidden: tuple[int, ...], n_out: int) -> nn.Sequential:
@@ -62,7 +74,46 @@ class ModelConfig:
     #: The proprioception groups (:data:`planner.observations.PROPRIO_GROUPS`) the taps cover.
     actor_history_groups: tuple[str, ...] = tuple(PROPRIO_GROUPS)
     init_std: float = 0.6
+    #: The actor's EE-position outputs are offsets from the measured EE (:class:`EEResidualActor`):
+    #: the command keeps its meaning (an EE target in the heading frame), the network outputs
+    #: the target less the EE position it reads in its input. Off: the paper's absolute target.
+    ee_residual: bool = False
     extra: dict[str, float] = field(default_factory=dict)
+
+
+class EEResidualActor(nn.Sequential):
+    """An actor MLP whose EE-position action means are offsets from the measured EE.
+
+    ``forward(x) = mlp(x) + [ee(x), 0...]``, where ``ee(x)`` is the measured EE position (heading
+    frame) that ``x``, the actor's input, carries in its normalised proprioception, in action
+    units (``(ee - DEFAULT_EE_POS_M) / EE_POS_SCALE_M``). A pull label asks for a few
+    centimetres ahead of the EE; an absolute fit reproduces the EE position first and keeps
+    half of that lead (docs/planner.md, "Stage 16"), a residual one fits the lead itself.
+
+    A subclass of ``nn.Sequential`` with the MLP's own layers, so its weights are named as an
+    absolute actor's (``actor.0.weight``, ...). It reads the normaliser's statistics at each
+    call (held by reference, not as a submodule: they are the model's).
+    """
+
+    _base: torch.Tensor
+    _scale: torch.Tensor
+
+    def __init__(self, net: nn.Sequential, normalizer: EmpiricalNormalizer) -> None:
+        super().__init__(*net)
+        object.__setattr__(self, "_normalizer", normalizer)  # not a submodule: no second copy
+        self.register_buffer("_base", torch.tensor(DEFAULT_EE_POS_M, dtype=torch.float32), persistent=False)
+        self.register_buffer("_scale", torch.from_numpy(EE_POS_SCALE_M).float(), persistent=False)
+
+    def ee_offset(self, x: torch.Tensor) -> torch.Tensor:
+        """The measured EE position in action units, read from the actor's input ``x``."""
+        nrm: EmpiricalNormalizer = self._normalizer  # type: ignore[assignment]
+        sl = EE_POS_IN_ACTOR_IN
+        ee = x[..., sl] * torch.sqrt(nrm.var[sl] + nrm.eps) + nrm.mean[sl]
+        return (ee - self._base) / self._scale
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        out = super().forward(x)
+        return torch.cat([out[..., :3] + self.ee_offset(x), out[..., 3:]], -1)
 
 
 class MeanOfActors(nn.Module):
@@ -224,11 +275,15 @@ class PlannerModel(nn.Module):
         self.critic_dim = self.actor_dim + PRIVILEGED_DIM + 1
         if cfg.actor_members < 1:
             raise ValueError(f"actor_members must be >= 1, got {cfg.actor_members}")
+        if cfg.ee_residual and cfg.actor_members != 1:
+            raise ValueError("ee_residual needs a single actor (actor_members = 1)")
         self.actor: nn.Module = (
             mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM)
             if cfg.actor_members == 1
             else MeanOfActors([mlp(self.actor_dim, cfg.actor_hidden, ACTION_DIM) for _ in range(cfg.actor_members)])
         )
+        if cfg.ee_residual:
+            self.actor = EEResidualActor(self.actor, self.normalizer)  # type: ignore[arg-type]
         self.critic = mlp(self.critic_dim, cfg.critic_hidden, 1)
         self.log_std = nn.Parameter(torch.full((ACTION_DIM,), float(torch.log(torch.tensor(cfg.init_std)))))
 

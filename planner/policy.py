@@ -161,6 +161,12 @@ class LearnedPlanner:
         self.last_gamma = float(art.gamma[0, 0])
         return action[0].numpy().astype(float)
 
+    def actor_alpha(self, state: RobotState) -> np.ndarray | None:
+        """What the actor sees in place of ``alpha_mix`` (:meth:`decide`'s ``alpha``): nothing
+        here (ArtIEst's own estimate); the true alpha in :class:`OracleAlphaPlanner`."""
+        del state
+        return None
+
     def send(self, action: np.ndarray, state: RobotState) -> Command:
         """Record ``action`` as the one taken and turn it into the command, through the envelope."""
         self.features.record_action(action, state)
@@ -203,9 +209,12 @@ class OracleAlphaPlanner(LearnedPlanner):
     def see_privileged(self, priv: Privileged) -> None:
         self._alpha_world = np.asarray(priv.alpha, dtype=float)
 
-    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+    def actor_alpha(self, state: RobotState) -> np.ndarray:
+        """The ground-truth alpha in the base frame, for :meth:`decide`."""
         if self._alpha_world is None:
             raise RuntimeError("OracleAlphaPlanner needs see_privileged before each act (openheart.evaluation)")
-        rot = quat_to_matrix(state.base_quat_xyzw)
+        return quat_to_matrix(state.base_quat_xyzw).T @ self._alpha_world
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.observation(state, perception)
-        return self.send(self.decide(obs, alpha=rot.T @ self._alpha_world), state)
+        return self.send(self.decide(obs, alpha=self.actor_alpha(state)), state)

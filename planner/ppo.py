@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import torch
 from torch import nn
 
+from openheart.errors import ConfigError
 from planner.networks import PlannerModel, artiest_loss
 from planner.observations import PROPRIO_DIM
 
@@ -37,6 +38,10 @@ class PPOConfig:
     learning_rate: float = 1e-3
     max_grad_norm: float = 1.0
     desired_kl: float = 0.01
+    #: ``adaptive``: the KL rule below sets the learning rate (rsl_rl's default); ``fixed``: it
+    #: stays at ``learning_rate`` (rsl_rl's other schedule). The rule ties the step to the KL,
+    #: which grows as 1/std^2: a fine-tune at a small std sits at the rate's floor.
+    schedule: str = "adaptive"
     artiest_learning_rate: float = 5e-4
     vae_loss_coef: float = 1.0
     #: Penalty on action means beyond +-``action_mean_bound`` (rl_games' ``bounds_loss_coef``).
@@ -45,6 +50,34 @@ class PPOConfig:
     #: it back (docs/planner.md, Stage 6). Not in rsl_rl (added here).
     bounds_loss_coef: float = 0.1
     action_mean_bound: float = 1.1
+    #: Kickstarting (Schmitt et al. 2018): weight of the teacher's labels in the loss, as the
+    #: negative log-likelihood of the teacher's action under the policy (its std held fixed in
+    #: that term), ``0.5 sum(((mean - label) / std)^2)``, label-weighted over the mini-batch.
+    #: Needs ``EnvConfig.teacher_labels``. 0: plain PPO. Not in rsl_rl (added here).
+    kickstart_coef: float = 0.0
+    #: Updates at the start of a run in which the surrogate is off (the critic, and the actor
+    #: on the teacher's labels alone, learn first; a critic carried over from another policy
+    #: gives advantages of the wrong policy).
+    surrogate_warmup_updates: int = 0
+    #: Whether rollouts update the observation normaliser (rsl_rl does). Off for a fine-tune of
+    #: a fitted actor: a normaliser that drifts moves the actor's inputs under it.
+    update_normalizer: bool = True
+    #: Whether the beta-VAE and ArtIEst keep training. Off for a fine-tune that should move the
+    #: actor only (the actor's inputs then stay those it was fitted on).
+    train_estimators: bool = True
+
+    def __post_init__(self) -> None:
+        if self.schedule not in ("adaptive", "fixed"):
+            raise ConfigError(f"schedule must be 'adaptive' or 'fixed', got {self.schedule!r}")
+        if self.kickstart_coef < 0 or self.surrogate_warmup_updates < 0:
+            raise ConfigError("kickstart_coef and surrogate_warmup_updates must be >= 0")
+
+
+def kickstart_loss(mean: torch.Tensor, std: torch.Tensor, labels: torch.Tensor, weights: torch.Tensor) -> torch.Tensor:
+    """``0.5 sum_d ((mean - label) / std)^2`` per sample (the Gaussian policy's negative
+    log-likelihood of the label, less its constant, std held fixed), ``weights``-averaged."""
+    per_sample = 0.5 * (((mean - labels) / std.detach()) ** 2).sum(-1)
+    return (weights * per_sample).sum() / weights.sum().clamp(min=1e-9)
 
 
 def bounds_loss(mean: torch.Tensor, bound: float) -> torch.Tensor:
@@ -66,6 +99,8 @@ class Transition:
     std: torch.Tensor
     rewards: torch.Tensor
     dones: torch.Tensor
+    labels: torch.Tensor | None = None
+    label_weights: torch.Tensor | None = None
 
 
 @dataclass
@@ -80,6 +115,8 @@ class Batch:
     values: torch.Tensor
     advantages: torch.Tensor
     returns: torch.Tensor
+    labels: torch.Tensor
+    label_weights: torch.Tensor
 
 
 class RolloutStorage:
@@ -101,6 +138,9 @@ class RolloutStorage:
         self.dones = torch.zeros(t, e)
         self.returns = torch.zeros(t, e)
         self.advantages = torch.zeros(t, e)
+        #: The teacher's actions and their weights (zero weight: no label).
+        self.labels = torch.zeros(t, e, action_dim)
+        self.label_weights = torch.zeros(t, e)
         self.step = 0
         self.num_steps, self.num_envs = t, e
 
@@ -112,6 +152,10 @@ class RolloutStorage:
         self.actor_in[i], self.critic_in[i] = tr.actor_in, tr.critic_in
         self.values[i], self.mean[i], self.std[i] = tr.values, tr.mean, tr.std
         self.rewards[i], self.dones[i] = tr.rewards, tr.dones
+        if tr.labels is not None and tr.label_weights is not None:
+            self.labels[i], self.label_weights[i] = tr.labels, tr.label_weights
+        else:
+            self.label_weights[i] = 0.0
         self.step += 1
 
     def clear(self) -> None:
@@ -144,6 +188,8 @@ class RolloutStorage:
             "values": self.values.flatten(),
             "advantages": adv,
             "returns": self.returns.flatten(),
+            "labels": self.labels.flatten(0, 1),
+            "label_weights": self.label_weights.flatten(),
         }
         for _ in range(epochs):
             perm = torch.randperm(n, generator=generator)
@@ -161,14 +207,22 @@ class PPO:
         self.optimizer = torch.optim.Adam(main, lr=cfg.learning_rate)
         self.artiest_optimizer = torch.optim.Adam(model.artiest.parameters(), lr=cfg.artiest_learning_rate)
         self.learning_rate = cfg.learning_rate
+        #: Updates done (the surrogate warm-up counts them).
+        self.updates = 0
         self.storage = RolloutStorage(
             num_steps, num_envs, model.layout.dim, model.log_std.numel(), model.actor_dim, model.critic_dim
         )
 
     @torch.no_grad()
-    def act(self, obs: torch.Tensor) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
-        # As rsl_rl: the observation statistics follow the rollouts.
-        self.model.normalizer.update(obs)
+    def act(
+        self, obs: torch.Tensor, labels: tuple[torch.Tensor, torch.Tensor] | None = None
+    ) -> tuple[torch.Tensor, dict[str, torch.Tensor]]:
+        """A sampled action per env; ``labels``: the teacher's actions for ``obs`` and their
+        weights, stored for the kickstarting loss."""
+        if self.cfg.kickstart_coef > 0 and labels is None:
+            raise ConfigError("kickstart_coef > 0 needs the teacher's labels (EnvConfig.teacher_labels)")
+        if self.cfg.update_normalizer:  # as rsl_rl: the observation statistics follow the rollouts
+            self.model.normalizer.update(obs)
         actor_in, critic_in, art, _ = self.model.features(obs)
         dist = self.model.distribution(actor_in)
         a = dist.sample()
@@ -181,6 +235,8 @@ class PPO:
             values=self.model.critic(critic_in).squeeze(-1),
             mean=dist.mean,
             std=dist.stddev,
+            labels=None if labels is None else labels[0],
+            label_weights=None if labels is None else labels[1],
         )
         return a, {
             "alpha_mix": art.alpha_mix,
@@ -227,14 +283,16 @@ class PPO:
                     .sum(-1)
                     .mean()
                 )
-                if kl > c.desired_kl * 2.0:
+                if c.schedule == "adaptive" and kl > c.desired_kl * 2.0:
                     self.set_learning_rate(self.learning_rate / 1.5)
-                elif 0.0 < kl < c.desired_kl / 2.0:
+                elif c.schedule == "adaptive" and 0.0 < kl < c.desired_kl / 2.0:
                     self.set_learning_rate(self.learning_rate * 1.5)
             ratio = torch.exp(log_prob - b.old_log_prob)
             surrogate = torch.max(
                 -b.advantages * ratio, -b.advantages * ratio.clamp(1 - c.clip_param, 1 + c.clip_param)
             ).mean()
+            surrogate_on = 1.0 if self.updates >= c.surrogate_warmup_updates else 0.0
+            kick = kickstart_loss(dist.mean, dist.stddev, b.labels, b.label_weights)
             values = m.critic(b.critic_in).squeeze(-1)
             v_clipped = b.values + (values - b.values).clamp(-c.clip_param, c.clip_param)
             value_loss = torch.max((values - b.returns) ** 2, (v_clipped - b.returns) ** 2).mean()
@@ -242,26 +300,32 @@ class PPO:
             vae_loss, vae_logs = m.vae.loss(hist, hist[..., -PROPRIO_DIM:], m.cfg.vae_beta)
             bounds = bounds_loss(dist.mean, c.action_mean_bound)
             loss = (
-                surrogate
+                surrogate_on * (surrogate - c.entropy_coef * entropy)
                 + c.value_loss_coef * value_loss
-                - c.entropy_coef * entropy
-                + c.vae_loss_coef * vae_loss
                 + c.bounds_loss_coef * bounds
+                + c.kickstart_coef * kick
             )
             a_loss, a_logs = artiest_loss(art, g["raw_alpha_gt"], g["raw_opening_mask"].squeeze(-1), m.artiest.mode)
+            if c.train_estimators:
+                loss = loss + c.vae_loss_coef * vae_loss + a_loss
             self.optimizer.zero_grad()
             self.artiest_optimizer.zero_grad()
-            (loss + a_loss).backward()
+            loss.backward()
             nn.utils.clip_grad_norm_([p for grp in self.optimizer.param_groups for p in grp["params"]], c.max_grad_norm)
             nn.utils.clip_grad_norm_(m.artiest.parameters(), c.max_grad_norm)
             self.optimizer.step()
-            self.artiest_optimizer.step()
+            if c.train_estimators:
+                self.artiest_optimizer.step()
             logs = {
                 "surrogate": surrogate.detach(),
                 "value": value_loss.detach(),
                 "entropy": entropy.detach(),
                 "vae": vae_loss.detach(),
                 "bounds": bounds.detach(),
+                "kickstart": kick.detach(),
+                "label_mse": ((dist.mean.detach() - b.labels) ** 2).mean(-1)[b.label_weights > 0].mean()
+                if bool((b.label_weights > 0).any())
+                else torch.tensor(float("nan")),
                 "mean_out_of_bounds": (dist.mean.detach().abs() > 1.0).float().mean(),
                 "artiest": a_loss.detach(),
                 "kl": kl,
@@ -276,6 +340,7 @@ class PPO:
                 sums[k] = sums.get(k, 0.0) + float(v)
             n += 1
         self.storage.clear()
+        self.updates += 1
         out = {k: v / max(n, 1) for k, v in sums.items()}
         out["learning_rate"] = self.learning_rate
         return out
@@ -286,6 +351,7 @@ class PPO:
             "optimizer": self.optimizer.state_dict(),
             "artiest_optimizer": self.artiest_optimizer.state_dict(),
             "learning_rate": self.learning_rate,
+            "updates": self.updates,
         }
 
     def load_state_dict(self, d: dict) -> None:
@@ -293,3 +359,4 @@ class PPO:
         self.optimizer.load_state_dict(d["optimizer"])
         self.artiest_optimizer.load_state_dict(d["artiest_optimizer"])
         self.learning_rate = float(d["learning_rate"])
+        self.updates = int(d.get("updates", 0))

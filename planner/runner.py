@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from openheart.errors import CheckpointError
+from openheart.errors import CheckpointError, ConfigError
 from planner.articulated import list_objects, select_directions
 from planner.config import TrainConfig, save_config
 from planner.env import Curriculum
@@ -45,8 +45,15 @@ class Runner:
     """Trains a :class:`PlannerModel` with :class:`PPO` on :class:`VecEnv`."""
 
     def __init__(
-        self, cfg: TrainConfig, log_dir: Path, resume: Path | None = None, init_from: Path | None = None
+        self,
+        cfg: TrainConfig,
+        log_dir: Path,
+        resume: Path | None = None,
+        init_from: Path | None = None,
+        init_std: float | None = None,
     ) -> None:
+        """``init_std``: with ``init_from``, the action std the run starts at (default: the
+        source's; a fitted actor's own error is far below PPO's std)."""
         torch.manual_seed(cfg.seed)
         torch.set_num_threads(1)
         self.cfg, self.log_dir = cfg, log_dir
@@ -65,6 +72,11 @@ class Runner:
             self.load(resume)
         elif init_from is not None:
             self.init_from(init_from)
+            if init_std is not None:
+                if not init_std > 0:
+                    raise ConfigError(f"init_std must be > 0, got {init_std}")
+                with torch.no_grad():
+                    self.model.log_std.fill_(float(np.log(init_std)))
         save_config(cfg, log_dir / "config.json")
 
     def load(self, path: Path) -> None:
@@ -86,7 +98,8 @@ class Runner:
         an empty success history. Its learning rate then starts at the adaptive schedule's
         floor, not at the config's: fresh Adam moves every weight by about the learning rate on
         its first steps, and at 1e-3 that threw a trained policy far off (KL ~ 26 on the first
-        iteration); the KL rule raises it from there if the policy barely moves.
+        iteration); the KL rule raises it from there if the policy barely moves. With the fixed
+        schedule the rate is the config's.
         """
         if not path.is_file():
             raise CheckpointError(f"checkpoint not found: {path}")
@@ -96,7 +109,8 @@ class Runner:
                 self.alg.load_state_dict(d["ppo"])
             else:
                 self.model.load_state_dict(d["model"])
-                self.alg.set_learning_rate(MIN_LEARNING_RATE)
+                if self.cfg.ppo.schedule == "adaptive":
+                    self.alg.set_learning_rate(MIN_LEARNING_RATE)
         except (KeyError, RuntimeError, ValueError) as e:
             raise CheckpointError(f"{path}: does not match this run's model ({e})") from e
         self.success.extend(d.get("extra", {}).get("success_history", []))
@@ -136,7 +150,8 @@ class Runner:
         sl = self.model.layout.slices()
         obs = torch.from_numpy(self.env.reset())
         if self.iteration == 0:
-            self.model.normalizer.update(obs)
+            if cfg.ppo.update_normalizer:
+                self.model.normalizer.update(obs)
             self.env.desync()
         start_iter = self.iteration
         t_start = time.time()
@@ -153,7 +168,10 @@ class Runner:
                 episodes: list[dict] = []
                 err_before, err_during = [], []
                 for _ in range(cfg.num_steps_per_env):
-                    actions, est = self.alg.act(obs)
+                    labels = self.env.labels
+                    actions, est = self.alg.act(
+                        obs, None if labels is None else (torch.from_numpy(labels[0]), torch.from_numpy(labels[1]))
+                    )
                     nobs, rew, done, tout, eps = self.env.step(actions.numpy())
                     gt = obs[:, sl["alpha_gt"]]
                     e = direction_error_rad(est["alpha_mix"], gt)

@@ -25,9 +25,9 @@ def _worker(conn: Connection, objects: list[Articulated], cfg: EnvConfig, num_en
         while True:
             cmd, arg = conn.recv()
             if cmd == "step":
-                conn.send(env.step(arg))
+                conn.send((env.step(arg), env.labels()))
             elif cmd == "reset":
-                conn.send(env.reset())
+                conn.send((env.reset(), env.labels()))
             elif cmd == "curriculum":
                 env.set_curriculum(arg)
                 conn.send(None)
@@ -52,6 +52,9 @@ class VecEnv:
         self.envs_per_worker = envs_per_worker
         self.num_envs = envs_per_worker * max(num_workers, 1)
         self._local: BatchEnv | None = None
+        #: With ``EnvConfig.teacher_labels``: the teacher's actions (num_envs, 10) for the
+        #: observations the last :meth:`reset` or :meth:`step` returned, and their weights.
+        self.labels: tuple[np.ndarray, np.ndarray] | None = None
         self._conns: list[Connection] = []
         self._procs: list[mp.process.BaseProcess] = []
         if num_workers == 0:
@@ -79,13 +82,21 @@ class VecEnv:
             if cmd == "desync":
                 self._local.desync()
                 return [None]
-            return [fn[cmd](*([] if args is None else [args[0]]))]
+            out = fn[cmd](*([] if args is None else [args[0]]))
+            return [(out, self._local.labels())]
         for i, c in enumerate(self._conns):
             c.send((cmd, None if args is None else args[i]))
         return [c.recv() for c in self._conns]
 
+    def _keep_labels(self, parts: list[tuple[np.ndarray, np.ndarray] | None]) -> None:
+        self.labels = (
+            None if parts[0] is None else (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]))  # type: ignore[index]
+        )
+
     def reset(self) -> np.ndarray:
-        return np.concatenate(self._call("reset"))
+        res = self._call("reset")
+        self._keep_labels([r[1] for r in res])
+        return np.concatenate([r[0] for r in res])
 
     def set_curriculum(self, c: Curriculum) -> None:
         self._call("curriculum", [c] * max(self.num_workers, 1))
@@ -95,7 +106,9 @@ class VecEnv:
 
     def step(self, actions: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, list[dict]]:
         chunks = np.split(actions, max(self.num_workers, 1))
-        res = self._call("step", list(chunks))
+        both = self._call("step", list(chunks))
+        self._keep_labels([b[1] for b in both])
+        res = [b[0] for b in both]
         obs = np.concatenate([r[0] for r in res])
         rew = np.concatenate([r[1] for r in res])
         done = np.concatenate([r[2] for r in res])

@@ -80,6 +80,48 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="DIR",
         help="train only on the objects that open this way (e.g. out for the catalogue's drawers; default: all)",
     )
+    p.add_argument(
+        "--kickstart-coef",
+        type=float,
+        default=0.0,
+        help="keep the state-feedback teacher's labels in the loss with this weight (kickstarting; 0: plain PPO)",
+    )
+    p.add_argument(
+        "--teacher-grasp-weight",
+        type=float,
+        default=5.0,
+        help="weight of the teacher's reach and close labels in the kickstarting loss (DAgger's --grasp-weight)",
+    )
+    p.add_argument(
+        "--surrogate-warmup",
+        type=int,
+        default=0,
+        help="updates with the PPO surrogate off at the start (the critic learns first)",
+    )
+    p.add_argument(
+        "--freeze-estimators",
+        action="store_true",
+        help="fine-tune the actor (and critic) only: the normaliser, the beta-VAE and ArtIEst stay as loaded",
+    )
+    p.add_argument(
+        "--learning-rate",
+        type=float,
+        default=None,
+        help="actor/critic learning rate (default: the config's, 1e-3; the adaptive schedule's start)",
+    )
+    p.add_argument(
+        "--schedule",
+        choices=("adaptive", "fixed"),
+        default="adaptive",
+        help="adaptive: the KL rule sets the learning rate (rsl_rl's default); fixed: it stays at --learning-rate",
+    )
+    p.add_argument("--init-std", type=float, default=None, help="with --init-from: the action std to start at")
+    p.add_argument(
+        "--start-scale-min",
+        type=float,
+        default=None,
+        help="start-box scale at the start of the curriculum (1: the paper's start distribution from the start)",
+    )
     p.add_argument("--no-progress", action="store_true")
     p.set_defaults(handler=_train)
 
@@ -102,6 +144,8 @@ def _train(args: argparse.Namespace) -> int:
             collision_termination=args.collision_termination,
             collision_grace_s=args.collision_grace_s,
             push_limit=args.push_limit,
+            teacher_labels=args.kickstart_coef > 0,
+            teacher_grasp_weight=args.teacher_grasp_weight,
         )
         cfg = dataclasses.replace(
             base,
@@ -115,24 +159,36 @@ def _train(args: argparse.Namespace) -> int:
             model=dataclasses.replace(base.model, artiest_mode=args.artiest),
             env=env,
             max_iterations=args.iterations or base.max_iterations,
-            ppo=base.ppo
-            if args.bounds_loss_coef is None
-            else dataclasses.replace(base.ppo, bounds_loss_coef=args.bounds_loss_coef),
+            ppo=dataclasses.replace(
+                base.ppo,
+                bounds_loss_coef=base.ppo.bounds_loss_coef if args.bounds_loss_coef is None else args.bounds_loss_coef,
+                kickstart_coef=args.kickstart_coef,
+                surrogate_warmup_updates=args.surrogate_warmup,
+                update_normalizer=not args.freeze_estimators,
+                train_estimators=not args.freeze_estimators,
+                schedule=args.schedule,
+                learning_rate=base.ppo.learning_rate if args.learning_rate is None else args.learning_rate,
+            ),
             curriculum=dataclasses.replace(
                 base.curriculum,
                 trunk_ramp_fraction=args.trunk_ramp_fraction,
                 push_scale_start=args.push_scale_start,
                 push_ramp_fraction=args.push_ramp_fraction,
                 direction_focus=args.direction_focus,
+                start_scale_min=base.curriculum.start_scale_min
+                if args.start_scale_min is None
+                else args.start_scale_min,
             ),
         )
     if args.resume is not None and args.init_from is not None:
         raise SystemExit("--resume and --init-from are exclusive")
+    if args.init_std is not None and args.init_from is None:
+        raise SystemExit("--init-std needs --init-from")
     if args.init_from is not None:
         # Same network as the source run; environment and training settings from this command.
         src = load_config(args.init_from.parent / "config.json")
         cfg = dataclasses.replace(cfg, model=src.model, env=dataclasses.replace(cfg.env, safe=src.env.safe))
-    runner = Runner(cfg, args.run_dir, resume=args.resume, init_from=args.init_from)
+    runner = Runner(cfg, args.run_dir, resume=args.resume, init_from=args.init_from, init_std=args.init_std)
     todo = (args.iterations or cfg.max_iterations) - (runner.iteration if args.resume is None else 0)
     last = runner.learn(max(todo, 0), progress=not args.no_progress)
     print(

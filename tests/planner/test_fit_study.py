@@ -40,9 +40,10 @@ def test_fit_setting_parse() -> None:
     assert FitSetting.parse("20:5e-3:cos:b512:p5") == FitSetting(20, 5e-3, True, 512, 0.0, 5.0)
     assert FitSetting.parse("20:5e-3:a512-256") == FitSetting(20, 5e-3, False, actor_hidden=(512, 256))
     assert FitSetting.parse("20:5e-3:cos:h5-12-24") == FitSetting(20, 5e-3, True, history_lags=(5, 12, 24))
+    assert FitSetting.parse("20:5e-3:cos:r") == FitSetting(20, 5e-3, True, ee_residual=True)
     for bad in ("20", "20:x", "20:1e-3:lin", "0:1e-3", "5:0", "5:1e-3:b0", "5:1e-3:bx", "5:1e-3:cos:cos", "5:1e-3:w1",
                 "5:1e-3:p0", "5:1e-3:p2:p3", "5:1e-3:a", "5:1e-3:a64-0", "5:1e-3:a64-x", "5:1e-3:h0", "5:1e-3:h25",
-                "5:1e-3:h5:h6"):  # fmt: skip
+                "5:1e-3:h5:h6", "5:1e-3:r:r"):  # fmt: skip
         with pytest.raises(ConfigError):
             FitSetting.parse(bad)
 
@@ -217,3 +218,38 @@ def test_a_tapped_setting_fits_a_wider_fresh_actor(tmp_path: Path, capsys: pytes
     assert plain["history_lags"] == [] and tapped["history_lags"] == [2, 5]
     assert tapped["samples"] == 300 and tapped["eval_loss"] > 0
     assert tapped["loss_train"] != plain["loss_train"]  # another actor: 115 + 2 x 43 inputs, fresh
+
+
+def test_a_residual_setting_is_saved_as_a_planner_checkpoint(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``:r`` fits the initial actor's layers as an EE-residual actor; ``--save-dir`` writes a
+    checkpoint whose config says so, and the planner loaded from it acts as the fitted actor."""
+    from planner.config import load_config
+    from planner.networks import EEResidualActor
+
+    n_in = LearnedPlanner.from_checkpoint(STAGE6).model.actor_dim
+    rng = np.random.default_rng(1)
+    (tmp_path / "round_1").mkdir()
+    x = rng.normal(size=(400, n_in)).astype(np.float32)
+    y = np.tanh(x[:, :10]).astype(np.float32)
+    np.savez(tmp_path / "round_1" / "data.npz", inputs=x, labels=y, weights=np.ones(400, np.float32))
+    _report(tmp_path)
+    out = tmp_path / "saved"
+    main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "2:1e-3:r", "2:1e-3",
+          "--batch", "128", "--save-dir", str(out)])  # fmt: skip
+    rows = [json.loads(line) for line in capsys.readouterr().out.strip().splitlines()]
+    assert [r["ee_residual"] for r in rows] == [True, False]
+    assert rows[0]["loss_train"] != rows[1]["loss_train"]
+    assert load_config(out / "setting_0" / "config.json").model.ee_residual
+    assert not load_config(out / "setting_1" / "config.json").model.ee_residual
+    res = LearnedPlanner.from_checkpoint(out / "setting_0" / "student.pt").model
+    assert isinstance(res.actor, EEResidualActor)
+    xt = torch.from_numpy(x[:5])
+    with torch.no_grad():
+        plain = torch.nn.Sequential(*res.actor)(xt)  # the same layers without the offset
+        assert torch.allclose(res.actor(xt)[:, 3:], plain[:, 3:])
+        assert torch.allclose(res.actor(xt)[:, :3], plain[:, :3] + res.actor.ee_offset(xt))
+    with pytest.raises(ConfigError, match="warm actors"):
+        main([str(tmp_path), "--init", str(STAGE6), "--rounds", "1", "--settings", "1:1e-3:a16",
+              "--save-dir", str(tmp_path / "no")])  # fmt: skip

@@ -69,3 +69,28 @@ def test_the_eval_cli_refuses_the_oracle_for_fixed_planners() -> None:
 
     with pytest.raises(SystemExit, match="--oracle-alpha apply to --planner learned only"):
         main(["eval", "--planner", "teacher", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
+
+
+def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path) -> None:
+    """``planner.imitation --oracle-alpha``: the student that acts (beta 0), and the samples it
+    leaves, see the true alpha (base frame) in the alpha slot."""
+    from planner.imitation import DaggerPlanner
+
+    obj = procedural_objects("test", tmp_path)[0]
+    p = DaggerPlanner(OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT), beta=0.0, teacher="feedback")
+    truths: list[np.ndarray] = []
+    send = p.student.send
+
+    def spy(action, state):  # type: ignore[no-untyped-def]
+        # the object stays closed in 0.2 s: the true alpha is its closed-pose one
+        truths.append(quat_to_matrix(state.base_quat_xyzw).T @ obj.alpha_world)
+        return send(action, state)
+
+    p.student.send = spy  # type: ignore[method-assign]
+    run_episode(obj, p, "ideal", seed=0, episode_s=0.2)
+    assert not p.expert_drives
+    x = np.stack(p.inputs)
+    assert len(x) == len(truths) == 10
+    np.testing.assert_allclose(x[:, p.student.model.alpha_in_actor], np.stack(truths), atol=1e-5)
+    state, _ = _state_and_perception(obj)
+    assert LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).actor_alpha(state) is None
