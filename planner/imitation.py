@@ -618,7 +618,7 @@ def run(
     ``oracle_alpha``, a diagnostic: the student's actor sees the true alpha in place of ArtIEst's
     ``alpha_mix`` while it acts and in its samples (:class:`planner.policy.OracleAlphaPlanner`),
     so the fit learns to rely on it; evaluate such a student with ``openheart eval
-    --oracle-alpha``. What it opens bounds what a perfect ArtIEst would give this recipe."""
+    --oracle-alpha``. What it opens estimates what a perfect ArtIEst would give this recipe."""
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     apply_overrides(IdealConfig(), tracker_set, "tracker")  # and a bad --tracker-set

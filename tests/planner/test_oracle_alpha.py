@@ -94,3 +94,11 @@ def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path)
     np.testing.assert_allclose(x[:, p.student.model.alpha_in_actor], np.stack(truths), atol=1e-5)
     state, _ = _state_and_perception(obj)
     assert LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).actor_alpha(state) is None
+
+
+def test_the_committed_oracle_student_acts_with_the_true_alpha(tmp_path: Path) -> None:
+    """``planner/checkpoints/oracle_alpha/`` (docs/planner.md, "Stage 23") loads and runs."""
+    ckpt = Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt"
+    obj = procedural_objects("test", tmp_path)[0]
+    res = run_episode(obj, OracleAlphaPlanner.from_checkpoint(ckpt), "ideal", seed=0, episode_s=0.2)
+    assert not res.fell
