@@ -14,7 +14,7 @@ import torch
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import CheckpointError
-from openheart.rotations import quat_to_matrix
+from openheart.rotations import axis_angle_matrix, quat_to_matrix
 from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
 from planner.networks import PlannerModel
@@ -201,19 +201,32 @@ class OracleAlphaPlanner(LearnedPlanner):
     """
 
     _alpha_world: np.ndarray | None = None
+    #: A diagnostic of the diagnostic: the alpha the actor sees is turned by this angle [rad],
+    #: about an axis normal to it drawn once per episode (a steady direction error, as
+    #: ArtIEst's on an unseen object); 0: the true alpha.
+    alpha_error_rad: float = 0.0
+    _error_dir: np.ndarray | None = None
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
         self._alpha_world = None
+        self._error_dir = np.random.default_rng([seed, 7919]).normal(size=3)
 
     def see_privileged(self, priv: Privileged) -> None:
         self._alpha_world = np.asarray(priv.alpha, dtype=float)
 
     def actor_alpha(self, state: RobotState) -> np.ndarray:
-        """The ground-truth alpha in the base frame, for :meth:`decide`."""
+        """The ground-truth alpha in the base frame (turned by :attr:`alpha_error_rad`), for
+        :meth:`decide`."""
         if self._alpha_world is None:
             raise RuntimeError("OracleAlphaPlanner needs see_privileged before each act (openheart.evaluation)")
-        return quat_to_matrix(state.base_quat_xyzw).T @ self._alpha_world
+        alpha = self._alpha_world
+        if self.alpha_error_rad and self._error_dir is not None:
+            axis = np.cross(alpha, self._error_dir)
+            n = float(np.linalg.norm(axis))
+            if n > 1e-9:
+                alpha = axis_angle_matrix(axis / n, self.alpha_error_rad) @ alpha
+        return quat_to_matrix(state.base_quat_xyzw).T @ alpha
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.observation(state, perception)

@@ -4,7 +4,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -57,6 +60,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         action="store_true",
         help="diagnostic: feed the learned planner's actor the ground-truth alpha in place of ArtIEst's "
         "(reads simulator facts; not deployable); artiest_err_* still measure ArtIEst",
+    )
+    p.add_argument(
+        "--oracle-alpha-error-deg",
+        type=float,
+        default=0.0,
+        help="with --oracle-alpha: turn the true alpha by this angle, about an axis drawn per episode",
     )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
@@ -140,12 +149,16 @@ def _eval(args: argparse.Namespace) -> int:
         limit = QP_BASE_VEL_LIMIT if args.low_level == "qp" else None
         # The training envelope (clip and slew of the base velocity) is the tight trunk's.
         envelope = not args.no_envelope and args.trunk_limits != "loose"
+        if args.oracle_alpha_error_deg and not args.oracle_alpha:
+            raise SystemExit("--oracle-alpha-error-deg needs --oracle-alpha")
         kind = OracleAlphaPlanner if args.oracle_alpha else LearnedPlanner
-        make = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
+        load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
+        make = partial(_with_alpha_error, load, math.radians(args.oracle_alpha_error_deg))
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
         if args.oracle_alpha:
             out["oracle_alpha"] = True
+            out["oracle_alpha_error_deg"] = args.oracle_alpha_error_deg
         out["envelope"] = envelope
         out["deterministic"] = deterministic
         out["checkpoint"] = _shown(ckpt)
@@ -157,6 +170,15 @@ def _eval(args: argparse.Namespace) -> int:
         args.out.write_text(json.dumps(out, indent=2))
     print(text)
     return 0
+
+
+def _with_alpha_error(load: Callable[[], Any], error_rad: float) -> Any:
+    """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle (module level, so
+    the eval's worker processes can unpickle it)."""
+    planner = load()
+    if error_rad:
+        planner.alpha_error_rad = error_rad
+    return planner
 
 
 def _shown(path: Path) -> str:

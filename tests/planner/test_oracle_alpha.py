@@ -69,6 +69,8 @@ def test_the_eval_cli_refuses_the_oracle_for_fixed_planners() -> None:
 
     with pytest.raises(SystemExit, match="--oracle-alpha apply to --planner learned only"):
         main(["eval", "--planner", "teacher", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="needs --oracle-alpha"):
+        main(["eval", "--oracle-alpha-error-deg", "10", "--objects", "1", "--episodes", "1"])
 
 
 def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path) -> None:
@@ -102,3 +104,27 @@ def test_the_committed_oracle_student_acts_with_the_true_alpha(tmp_path: Path) -
     obj = procedural_objects("test", tmp_path)[0]
     res = run_episode(obj, OracleAlphaPlanner.from_checkpoint(ckpt), "ideal", seed=0, episode_s=0.2)
     assert not res.fell
+
+
+def test_the_oracle_can_turn_the_true_alpha_by_a_set_angle(tmp_path: Path) -> None:
+    """``--oracle-alpha-error-deg``: the actor's alpha keeps its length and lies the set angle off
+    the true one, about an axis fixed per episode."""
+    from planner.teacher import Privileged
+
+    obj = procedural_objects("test", tmp_path)[0]
+    state, perception = _state_and_perception(obj)
+    p = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    p.alpha_error_rad = 0.35
+    truth = np.array([0.3, -0.4, 0.1])
+    priv = Privileged(np.zeros(3), np.eye(3), np.array([1.0, 0.0, 0.0]), False, truth)
+    turned = []
+    for seed in (0, 0, 1):
+        p.reset(state, perception, seed=seed)
+        p.see_privileged(priv)
+        turned.append(quat_to_matrix(state.base_quat_xyzw) @ p.actor_alpha(state))
+    for a in turned:
+        assert np.linalg.norm(a) == pytest.approx(np.linalg.norm(truth))
+        cos = a @ truth / np.linalg.norm(truth) ** 2
+        assert np.arccos(np.clip(cos, -1, 1)) == pytest.approx(0.35, abs=1e-6)
+    np.testing.assert_allclose(turned[0], turned[1])  # the same episode seed, the same error
+    assert not np.allclose(turned[0], turned[2])
