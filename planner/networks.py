@@ -87,8 +87,9 @@ class EEResidualActor(nn.Sequential):
     ``forward(x) = mlp(x) + [ee(x), 0...]``, where ``ee(x)`` is the measured EE position (heading
     frame) that ``x``, the actor's input, carries in its normalised proprioception, in action
     units (``(ee - DEFAULT_EE_POS_M) / EE_POS_SCALE_M``). A pull label asks for a few
-    centimetres ahead of the EE; an absolute fit reproduces the EE position first and keeps
-    half of that lead (docs/planner.md, "Stage 16"), a residual one fits the lead itself.
+    centimetres ahead of the EE, and an absolute fit keeps about half of that lead
+    (docs/planner.md, "Stage 16"). The residual form was meant to keep it; fitted to the same
+    samples it kept less (1.1 cm against 2.1 cm of 5 cm; "Stage 23"), so it is off by default.
 
     A subclass of ``nn.Sequential`` with the MLP's own layers, so its weights are named as an
     absolute actor's (``actor.0.weight``, ...). It reads the normaliser's statistics at each

@@ -4,8 +4,9 @@ The update follows rsl_rl's ``PPO`` (clipped surrogate, clipped value loss,
 entropy bonus, GAE, KL-adaptive learning rate, grad-norm clipping) and adds, on
 each mini-batch, the history encoder's beta-VAE loss (same optimiser as the
 actor: the paper adapts its learning rate with the actor's) and the ArtIEst MSE
-losses (own Adam at a fixed 5e-4). The algorithm does no I/O: :meth:`update`
-returns a dict of losses.
+losses (own Adam at a fixed 5e-4). With ``PPOConfig.kickstart_coef`` it also keeps the
+state-feedback teacher's labels in the loss (kickstarting; tried in docs/planner.md, "Stage
+23"). The algorithm does no I/O: :meth:`update` returns a dict of losses.
 """
 
 from __future__ import annotations

@@ -89,9 +89,11 @@ class VecEnv:
         return [c.recv() for c in self._conns]
 
     def _keep_labels(self, parts: list[tuple[np.ndarray, np.ndarray] | None]) -> None:
-        self.labels = (
-            None if parts[0] is None else (np.concatenate([p[0] for p in parts]), np.concatenate([p[1] for p in parts]))  # type: ignore[index]
-        )
+        kept = [p for p in parts if p is not None]
+        if len(kept) < len(parts):
+            self.labels = None
+            return
+        self.labels = (np.concatenate([p[0] for p in kept]), np.concatenate([p[1] for p in kept]))
 
     def reset(self) -> np.ndarray:
         res = self._call("reset")

@@ -187,3 +187,20 @@ def test_a_fixed_schedule_keeps_the_learning_rate() -> None:
         assert (out["learning_rate"] != 1e-4) == moved
     with pytest.raises(ConfigError, match="schedule"):
         PPOConfig(schedule="cosine")
+
+
+def test_worker_processes_send_the_labels_with_each_step(tmp_path: Path) -> None:
+    from planner.vecenv import VecEnv
+
+    objs = procedural_objects("train", tmp_path)[:1]
+    env = VecEnv(objs, EnvConfig(teacher_labels=True), envs_per_worker=2, num_workers=1, seed=0)
+    try:
+        env.reset()
+        assert env.labels is not None and env.labels[0].shape == (2, 10)
+        env.step(env.labels[0].copy())
+        assert env.labels is not None and env.labels[1].shape == (2,) and np.all(env.labels[1] >= 1.0)
+    finally:
+        env.close()
+    plain = VecEnv(objs, EnvConfig(), envs_per_worker=1, num_workers=0, seed=0)
+    plain.reset()
+    assert plain.labels is None
