@@ -287,6 +287,7 @@ class OpeningEnv:
         #: and that action's weight (:attr:`EnvConfig.teacher_grasp_weight` while reaching or
         #: closing, else 1).
         self.teacher = FeedbackTeacher() if cfg.teacher_labels else None
+        self._perception: ObjectPerception | None = None  # what the teacher was reset with
         self.label = np.zeros(10, np.float32)
         self.label_weight = 1.0
         self._sent_close = False
@@ -367,7 +368,7 @@ class OpeningEnv:
 
     def _label_now(self, state: RobotState) -> None:
         """The teacher's action for the current state (it reads the gripper command last sent)."""
-        assert self.teacher is not None
+        assert self.teacher is not None and self._perception is not None
         s = self.sim
         self.teacher.see_privileged(privileged_view(s.obj, s.tracker.data, s.joint, s.grasp))
         cmd = self.teacher.act(state, self._perception, prev_close=self._sent_close)

@@ -48,12 +48,11 @@ def run(checkpoint: Path, driver: str, envs: int, seed: int, episode_s: float | 
     if envs < 1:
         raise ConfigError(f"envs must be >= 1, got {envs}")
     p = LearnedPlanner.from_checkpoint(checkpoint)
-    frozen, fval = torch.from_numpy(p._frozen), torch.from_numpy(p._frozen_value)
     cfg = dataclasses.replace(p.cfg.env, teacher_labels=True)
     if episode_s is not None:
         cfg = dataclasses.replace(cfg, episode_s=episode_s)
     env = BatchEnv(list_objects("train"), cfg, envs, seed)
-    obs = torch.from_numpy(env.reset()).float()
+    obs = env.reset()
     held = np.zeros(envs, bool)
     finished = np.zeros(envs, bool)
     outcome: list[dict[str, Any] | None] = [None] * envs
@@ -63,7 +62,7 @@ def run(checkpoint: Path, driver: str, envs: int, seed: int, episode_s: float | 
         assert labels is not None
         label = labels[0]
         with torch.no_grad():
-            actor_in, _, _, _ = p.model.features(torch.where(frozen, fval, obs))
+            actor_in, _, _, _ = p.model.features(torch.from_numpy(p.hold_frozen(obs)))
             mean = p.model.actor(actor_in).numpy()
         for i, e in enumerate(env.envs):
             assert e.teacher is not None
@@ -86,7 +85,7 @@ def run(checkpoint: Path, driver: str, envs: int, seed: int, episode_s: float | 
                 finished[i] = True
                 outcome[i] = env.envs[i].last_episode
             held[i] = False
-        obs = torch.from_numpy(nobs).float()
+        obs = nobs
         if finished.all():
             break
     eps = [o for o in outcome if o is not None]

@@ -266,26 +266,38 @@ def load_objects(split: str, extra: tuple[str, ...] = ()) -> list[Any]:
     return list_objects(split) + [from_catalogue(load_object(Path(p))) for p in extra]
 
 
+@dataclass(frozen=True)
+class Collection:
+    """How a round's episodes are run and labelled (the same for every worker).
+
+    Attributes:
+        teacher: ``scripted``, ``feedback`` or ``feedback-regrasp`` (:data:`TEACHERS`).
+        grasp_weight, pull_weight: fitting weights of the feedback teacher's reach/close and
+            pull labels (:class:`DaggerPlanner`).
+        extra: annotation files of objects run besides the split's (fresh objects).
+        teacher_set: ``FIELD=VALUE`` overrides of the feedback teacher's ``TeacherConfig``.
+        tracker_set: ``FIELD=VALUE`` overrides of the idealised tracker in ``ideal`` rounds.
+        oracle_alpha: the student's actor sees the true alpha (:class:`OracleAlphaPlanner`).
+    """
+
+    teacher: str = "scripted"
+    grasp_weight: float = 1.0
+    pull_weight: float = 1.0
+    extra: tuple[str, ...] = ()
+    teacher_set: tuple[str, ...] = ()
+    tracker_set: tuple[str, ...] = ()
+    oracle_alpha: bool = False
+
+
 _w: dict[str, Any] = {}
 
 
-def _init(
-    checkpoint: str,
-    beta: float,
-    split: str,
-    teacher: str,
-    grasp_weight: float,
-    extra: tuple[str, ...] = (),
-    pull_weight: float = 1.0,
-    teacher_set: tuple[str, ...] = (),
-    tracker_set: tuple[str, ...] = (),
-    oracle_alpha: bool = False,
-) -> None:
+def _init(checkpoint: str, beta: float, split: str, c: Collection) -> None:
     torch.set_num_threads(1)
-    student = (OracleAlphaPlanner if oracle_alpha else LearnedPlanner).from_checkpoint(checkpoint)
-    planner = DaggerPlanner(student, beta, teacher, teacher_set)
-    planner.grasp_weight, planner.pull_weight = grasp_weight, pull_weight
-    _w.update(planner=planner, objs=load_objects(split, extra), tracker_set=tracker_set)
+    student = (OracleAlphaPlanner if c.oracle_alpha else LearnedPlanner).from_checkpoint(checkpoint)
+    planner = DaggerPlanner(student, beta, c.teacher, c.teacher_set)
+    planner.grasp_weight, planner.pull_weight = c.grasp_weight, c.pull_weight
+    _w.update(planner=planner, objs=load_objects(split, c.extra), tracker_set=c.tracker_set)
 
 
 def _episode(job: tuple[int, int, str]) -> EpisodeData:
@@ -309,47 +321,18 @@ def _episode(job: tuple[int, int, str]) -> EpisodeData:
     )
 
 
-def collect(
-    checkpoint: Path,
-    rnd: Round,
-    split: str,
-    seed: int,
-    workers: int,
-    teacher: str = "scripted",
-    grasp_weight: float = 1.0,
-    extra: tuple[str, ...] = (),
-    pull_weight: float = 1.0,
-    teacher_set: tuple[str, ...] = (),
-    tracker_set: tuple[str, ...] = (),
-    oracle_alpha: bool = False,
-) -> list[EpisodeData]:
+def collect(checkpoint: Path, rnd: Round, split: str, seed: int, workers: int, c: Collection) -> list[EpisodeData]:
     """Run one round's episodes in ``workers`` processes, on the objects of ``split`` and those
-    whose annotation files ``extra`` names; ``tracker_set``: overrides of the idealised
-    tracker's ``IdealConfig`` in ``ideal`` rounds."""
+    whose annotation files ``c.extra`` names."""
     from tqdm import tqdm
 
     from openheart.evaluation import episode_seed
 
-    n_obj = len(load_objects(split, extra))
+    n_obj = len(load_objects(split, c.extra))
     jobs = [(i, episode_seed(seed, i, e), rnd.low_level) for i in range(n_obj) for e in range(rnd.episodes)]
     out: list[EpisodeData] = []
     bar = tqdm(total=len(jobs), desc=f"collect {rnd.low_level} beta={rnd.beta}", unit="ep")
-    with mp.get_context("spawn").Pool(
-        workers,
-        _init,
-        (
-            str(checkpoint),
-            rnd.beta,
-            split,
-            teacher,
-            grasp_weight,
-            extra,
-            pull_weight,
-            teacher_set,
-            tracker_set,
-            oracle_alpha,
-        ),
-    ) as pool:
+    with mp.get_context("spawn").Pool(workers, _init, (str(checkpoint), rnd.beta, split, c)) as pool:
         for d in pool.imap_unordered(_episode, jobs):
             out.append(d)
             bar.update(1)
@@ -674,6 +657,14 @@ def run(
         save_student(student.model, config_json, ckpt)
     model = student.model
     optimizer = torch.optim.Adam(model.actor.parameters(), lr=lr) if keep_optimizer else None
+    collection = Collection(
+        teacher=teacher,
+        grasp_weight=grasp_weight,
+        pull_weight=pull_weight,
+        teacher_set=teacher_set,
+        tracker_set=tracker_set,
+        oracle_alpha=oracle_alpha,
+    )
     for k, rnd in enumerate(rounds):
         if k < len(report["rounds"]):
             continue  # run before the resume
@@ -687,20 +678,7 @@ def run(
             folder = out_dir / f"round_{k + 1}" / "objects"
             extra = tuple(str(q) for q in draw_fresh_objects(fresh_objects, k + 1, folder))
         fresh_names = {Path(q).stem for q in extra}
-        data = collect(
-            ckpt,
-            rnd,
-            split,
-            seed + k,
-            workers,
-            teacher,
-            grasp_weight,
-            extra,
-            pull_weight,
-            teacher_set,
-            tracker_set,
-            oracle_alpha,
-        )
+        data = collect(ckpt, rnd, split, seed + k, workers, replace(collection, extra=extra))
         pool_x += [d.inputs for d in data]
         pool_y += [d.labels for d in data]
         pool_w += [d.weights for d in data]

@@ -141,6 +141,11 @@ class LearnedPlanner:
     def observation(self, state: RobotState, perception: ObjectPerception) -> np.ndarray:
         """This step's flat observation, with the frozen channels held at their training mean."""
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
+        return self.hold_frozen(obs)
+
+    def hold_frozen(self, obs: np.ndarray) -> np.ndarray:
+        """``obs`` (..., dim) with the channels that never varied in training held at their
+        training mean (float32)."""
         return np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
 
     def decide(self, obs: np.ndarray, alpha: np.ndarray | None = None) -> np.ndarray:

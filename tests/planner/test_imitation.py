@@ -190,7 +190,8 @@ def test_dagger_workers_run_episodes_on_fresh_objects(tmp_path):
     from planner.policy import DEFAULT_CHECKPOINT
 
     paths = imitation.draw_fresh_objects(1, 3, tmp_path)
-    imitation._init(str(DEFAULT_CHECKPOINT), 1.0, "train", "feedback", 5.0, (str(paths[0]),), pull_weight=3.0)
+    c = imitation.Collection("feedback", grasp_weight=5.0, pull_weight=3.0, extra=(str(paths[0]),))
+    imitation._init(str(DEFAULT_CHECKPOINT), 1.0, "train", c)
     objs = imitation._w["objs"]
     assert objs[-1].name == paths[0].stem
     d = imitation._episode((len(objs) - 1, 11, "ideal"))
