@@ -25,12 +25,14 @@ import argparse
 import json
 import shutil
 import time
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import torch
 
-from planner.networks import PlannerModel, artiest_loss, direction_error_rad
+from planner.config import save_config
+from planner.networks import ARTIEST_FRAMES, PlannerModel, artiest_loss, direction_error_rad
 
 
 def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_worker: int, seed: int) -> torch.Tensor:
@@ -117,6 +119,19 @@ def fit(
     return out
 
 
+def _reframed(model: PlannerModel, cfg: Any, frame: str, seed: int) -> tuple[PlannerModel, Any]:
+    """A copy of ``model`` (and ``cfg``) whose ArtIEst reads ``frame``, freshly initialised
+    (seeded); every other weight is ``model``'s."""
+    new_cfg = replace(cfg, model=replace(cfg.model, artiest_frame=frame))
+    torch.manual_seed(seed)
+    new = PlannerModel(new_cfg.model, model.layout)
+    keep = {k: v for k, v in model.state_dict().items() if not k.startswith("artiest.")}
+    missing, unexpected = new.load_state_dict(keep, strict=False)
+    if unexpected or any(not k.startswith("artiest.") for k in missing):
+        raise RuntimeError(f"reframing ArtIEst: unexpected {unexpected}, missing {missing}")
+    return new, new_cfg
+
+
 def consolidate(
     src: Path,
     dst: Path,
@@ -129,18 +144,30 @@ def consolidate(
     bank_starts: int = 4,
     bank_fraction: float = 0.25,
     test_starts: int = 10,
+    artiest_frame: str | None = None,
 ) -> dict:
-    """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``."""
+    """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``.
+
+    ``artiest_frame`` (``ModelConfig.artiest_frame``) other than the source's: the rollouts are
+    collected with the source's ArtIEst, which is then replaced by a freshly initialised one
+    that reads the other frame, and ``dst``'s config.json says so."""
     from planner.geometry_bank import bank_geometry, bank_observations, split_observations
     from planner.policy import LearnedPlanner
 
     t0 = time.time()
     torch.manual_seed(seed)
-    lp = LearnedPlanner.from_checkpoint(src)  # checks the checkpoint against its config.json
+    lp = LearnedPlanner.from_checkpoint(src)
+    reframed = artiest_frame is not None and artiest_frame != lp.cfg.model.artiest_frame
+    if reframed and dst.parent.resolve() == src.parent.resolve():
+        raise ValueError(
+            "a consolidation into another ArtIEst frame needs its own directory (config.json changes)"
+        )  # checks the checkpoint against its config.json
     model, cfg = lp.model, lp.cfg
     d = torch.load(src, map_location="cpu", weights_only=False)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
     obs = collect(model, cfg, steps, workers, envs_per_worker, seed)
+    if reframed:
+        model, cfg = _reframed(model, cfg, str(artiest_frame), seed)
     bank_obs = bank_observations(cfg, bank_geometry(bank), bank_starts, seed + 3) if bank > 0 else None
     test_obs = split_observations(cfg, "test", test_starts, seed + 2) if test_starts > 0 else None
     report = fit(
@@ -157,7 +184,9 @@ def consolidate(
         if k in frozen and not torch.equal(frozen[k], v):
             raise RuntimeError(f"consolidation changed {k}")
     new_state = model.state_dict()
-    if "ppo" in d:
+    if reframed:  # the optimisers' moments belong to the old ArtIEst's shapes: keep the weights only
+        d = {k: v for k, v in d.items() if k != "ppo"} | {"model": new_state}
+    elif "ppo" in d:
         d["ppo"]["model"] = new_state
     else:
         d["model"] = new_state
@@ -168,11 +197,14 @@ def consolidate(
         "bank": bank,
         "bank_starts": bank_starts,
         "bank_fraction": bank_fraction,
+        "artiest_frame": cfg.model.artiest_frame,
         **report,
     }
     dst.parent.mkdir(parents=True, exist_ok=True)
     torch.save(d, dst)
-    if dst.parent.resolve() != src.parent.resolve():
+    if reframed:
+        save_config(cfg, dst.parent / "config.json")
+    elif dst.parent.resolve() != src.parent.resolve():
         shutil.copyfile(src.parent / "config.json", dst.parent / "config.json")
     report.update(
         {"src": str(src), "dst": str(dst), "steps_per_env": steps, "epochs": epochs, "wall_s": time.time() - t0}
@@ -191,6 +223,12 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--bank", type=int, default=0, help="generated training-range objects added at episode start")
     p.add_argument("--bank-starts", type=int, default=4, help="random robot starts per bank object")
+    p.add_argument(
+        "--artiest-frame",
+        choices=ARTIEST_FRAMES,
+        default=None,
+        help="refit a fresh ArtIEst that reads this frame (ModelConfig.artiest_frame); default: the source's",
+    )
     p.add_argument("--bank-fraction", type=float, default=0.25, help="share of every epoch drawn from the bank")
     p.add_argument("--test-starts", type=int, default=10, help="episode starts per test object for the report (0: off)")
     a = p.parse_args(argv)
@@ -208,6 +246,7 @@ def main(argv: list[str] | None = None) -> int:
         bank_starts=a.bank_starts,
         bank_fraction=a.bank_fraction,
         test_starts=a.test_starts,
+        artiest_frame=a.artiest_frame,
     )
     print(json.dumps(out, indent=2))
     return 0

@@ -13,7 +13,7 @@ from typing import Any
 import numpy as np
 import torch
 
-from planner.networks import EE_POSE_IN_PROPRIO, PlannerModel
+from planner.networks import PlannerModel
 
 
 def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
@@ -82,9 +82,9 @@ def split_observations(cfg: Any, split: str, per_object: int, seed: int) -> torc
 def ext_inputs(model: PlannerModel, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
     """(exteroceptive estimator input, GT alpha) of flat observations ``obs``.
 
-    The input is the one :meth:`PlannerModel.features` gives the estimator: SAFE handle ++
-    panel, robot orientation, EE pose.
+    The input is the one :meth:`PlannerModel.features` gives the estimator (SAFE handle ++
+    panel, robot orientation and, in the base frame, the EE pose).
     """
     g = model.groups(obs)
-    inp = torch.cat([g["safe_handle"], g["safe_panel"], g["orientation"], g["proprio"][..., EE_POSE_IN_PROPRIO]], -1)
-    return inp, obs[:, model.layout.slices()["alpha_gt"]]
+    ext_in, _ = model.artiest_inputs(g, torch.zeros(len(obs), model.cfg.latent_dim))
+    return ext_in, obs[:, model.layout.slices()["alpha_gt"]]

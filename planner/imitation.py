@@ -278,6 +278,8 @@ class Collection:
         teacher_set: ``FIELD=VALUE`` overrides of the feedback teacher's ``TeacherConfig``.
         tracker_set: ``FIELD=VALUE`` overrides of the idealised tracker in ``ideal`` rounds.
         oracle_alpha: the student's actor sees the true alpha (:class:`OracleAlphaPlanner`).
+        oracle_alpha_noise_rad: ... turned by a steady error drawn per episode, half-normal of
+            this scale (``OracleAlphaPlanner.alpha_error_scale_rad``).
     """
 
     teacher: str = "scripted"
@@ -287,6 +289,7 @@ class Collection:
     teacher_set: tuple[str, ...] = ()
     tracker_set: tuple[str, ...] = ()
     oracle_alpha: bool = False
+    oracle_alpha_noise_rad: float = 0.0
 
 
 _w: dict[str, Any] = {}
@@ -295,6 +298,8 @@ _w: dict[str, Any] = {}
 def _init(checkpoint: str, beta: float, split: str, c: Collection) -> None:
     torch.set_num_threads(1)
     student = (OracleAlphaPlanner if c.oracle_alpha else LearnedPlanner).from_checkpoint(checkpoint)
+    if isinstance(student, OracleAlphaPlanner):
+        student.alpha_error_scale_rad = c.oracle_alpha_noise_rad
     planner = DaggerPlanner(student, beta, c.teacher, c.teacher_set)
     planner.grasp_weight, planner.pull_weight = c.grasp_weight, c.pull_weight
     _w.update(planner=planner, objs=load_objects(split, c.extra), tracker_set=c.tracker_set)
@@ -504,6 +509,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "actor_history_groups": None,
     "tracker_set": [],
     "oracle_alpha": False,
+    "oracle_alpha_noise_deg": 0.0,
 }
 
 
@@ -573,6 +579,7 @@ def run(
     history_groups: tuple[str, ...] | None = None,
     tracker_set: tuple[str, ...] = (),
     oracle_alpha: bool = False,
+    oracle_alpha_noise_deg: float = 0.0,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -601,7 +608,12 @@ def run(
     ``oracle_alpha``, a diagnostic: the student's actor sees the true alpha in place of ArtIEst's
     ``alpha_mix`` while it acts and in its samples (:class:`planner.policy.OracleAlphaPlanner`),
     so the fit learns to rely on it; evaluate such a student with ``openheart eval
-    --oracle-alpha``. What it opens estimates what a perfect ArtIEst would give this recipe."""
+    --oracle-alpha``. What it opens estimates what a perfect ArtIEst would give this recipe.
+    ``oracle_alpha_noise_deg`` > 0 turns that alpha by a steady error drawn per episode
+    (half-normal of this scale): a student fitted to use alpha as far as an estimate of
+    ArtIEst's accuracy deserves, which can then run on ArtIEst's ``alpha_mix``."""
+    if oracle_alpha_noise_deg < 0 or (oracle_alpha_noise_deg and not oracle_alpha):
+        raise ConfigError("--oracle-alpha-noise-deg must be >= 0 and needs --oracle-alpha")
     _check_fresh_count(fresh_objects)  # before any work
     with_overrides(TeacherConfig(), teacher_set)  # a bad --teacher-set is refused before any work
     apply_overrides(IdealConfig(), tracker_set, "tracker")  # and a bad --tracker-set
@@ -632,6 +644,7 @@ def run(
         "actor_history_groups": None if history_groups is None else list(history_groups),
         "tracker_set": list(tracker_set),
         "oracle_alpha": oracle_alpha,
+        "oracle_alpha_noise_deg": oracle_alpha_noise_deg,
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -664,6 +677,7 @@ def run(
         teacher_set=teacher_set,
         tracker_set=tracker_set,
         oracle_alpha=oracle_alpha,
+        oracle_alpha_noise_rad=float(np.deg2rad(oracle_alpha_noise_deg)),
     )
     for k, rnd in enumerate(rounds):
         if k < len(report["rounds"]):
@@ -846,6 +860,13 @@ def main(argv: list[str] | None = None) -> None:
         help="diagnostic: the student's actor sees the true alpha in place of ArtIEst's alpha_mix "
         "(evaluate it with openheart eval --oracle-alpha)",
     )
+    p.add_argument(
+        "--oracle-alpha-noise-deg",
+        type=float,
+        default=0.0,
+        help="with --oracle-alpha: turn that alpha by a steady error drawn per episode, half-normal of this "
+        "scale [deg] (mean 0.8 x scale), so the student learns to use alpha without trusting it fully",
+    )
     a = p.parse_args(argv)
     run(
         a.init,
@@ -874,6 +895,7 @@ def main(argv: list[str] | None = None) -> None:
         None if a.actor_history_groups is None else tuple(a.actor_history_groups),
         tuple(a.tracker_set),
         a.oracle_alpha,
+        a.oracle_alpha_noise_deg,
     )
 
 

@@ -9,6 +9,10 @@
   ``gamma = sigmoid(f_gate(z, alpha_ext, alpha_prop))``,
   ``alpha_mix = (1 - gamma) alpha_ext + gamma alpha_prop``;
   variants: ``"mono"`` (one estimator on all inputs), ``"ext_only"`` (no proprioceptive estimator);
+  with ``ModelConfig.artiest_frame = "panel"`` both estimators read the SAFE points relative to
+  the panel's centre (and the proprioceptive one the EE-to-handle vector) instead of the base
+  frame, and the exteroceptive one drops the EE pose: alpha does not depend on where the object
+  stands, and so neither does the estimate;
 * actor input: proprio, z, SAFE handle, alpha_mix, EE-to-handle vector, heading, and with
   ``ModelConfig.actor_history_lags`` the change of the proprioception over those lags;
 * critic input: the actor's plus the privileged group.
@@ -33,6 +37,10 @@ from planner.observations import (
 )
 
 ARTIEST_MODES = ("gated", "mono", "ext_only")
+ARTIEST_FRAMES = ("base", "panel")
+#: Length scale of ArtIEst's panel-frame inputs (SAFE points less the panel's centre, the
+#: EE-to-handle vector): they are read raw, in metres, divided by this.
+PANEL_FRAME_SCALE_M = 0.3
 #: EE position (3) + rotation columns (6) inside the proprioception vector.
 EE_POSE_IN_PROPRIO = slice(30, 39)
 #: The measured EE position (heading frame) inside the actor's input, which starts with the
@@ -61,6 +69,12 @@ class ModelConfig:
     artiest_hidden: tuple[int, ...] = (128, 64)
     gate_hidden: tuple[int, ...] = (64,)
     artiest_mode: str = "gated"
+    #: Where ArtIEst reads the SAFE points: ``"base"`` (the paper: the normalised base-frame
+    #: points, the exteroceptive estimator also the EE pose) or ``"panel"`` (the points less the
+    #: panel's centre, so the estimate is the same wherever the object stands; the exteroceptive
+    #: estimator sees no EE pose, the proprioceptive one also the EE-to-handle vector).
+    #: docs/planner.md, "Stage 24".
+    artiest_frame: str = "base"
     actor_hidden: tuple[int, ...] = (256, 128, 64)
     #: Actor MLPs whose action means are averaged (:class:`MeanOfActors`); 1: a single actor.
     actor_members: int = 1
@@ -195,9 +209,12 @@ class ArtIEst(nn.Module):
         super().__init__()
         if cfg.artiest_mode not in ARTIEST_MODES:
             raise ValueError(f"artiest_mode must be one of {ARTIEST_MODES}")
+        if cfg.artiest_frame not in ARTIEST_FRAMES:
+            raise ValueError(f"artiest_frame must be one of {ARTIEST_FRAMES}, got {cfg.artiest_frame!r}")
         self.mode = cfg.artiest_mode
-        ext_in = 2 * safe_dim + 5 + 9
-        prop_in = PROPRIO_DIM + cfg.latent_dim + 2 * safe_dim
+        panel = cfg.artiest_frame == "panel"
+        ext_in = 2 * safe_dim + 5 + (0 if panel else 9)
+        prop_in = PROPRIO_DIM + cfg.latent_dim + 2 * safe_dim + (3 if panel else 0)
         if self.mode == "mono":
             self.ext = mlp(prop_in + 5, cfg.artiest_hidden, 3)
         else:
@@ -206,18 +223,19 @@ class ArtIEst(nn.Module):
             self.prop = mlp(prop_in, cfg.artiest_hidden, 3)
             self.gate = mlp(cfg.latent_dim + 6, cfg.gate_hidden, 1)
 
-    def forward(
-        self, proprio: torch.Tensor, z: torch.Tensor, safe: torch.Tensor, orient: torch.Tensor, ee_pose: torch.Tensor
-    ) -> ArtiestOut:
+    def forward(self, ext_in: torch.Tensor, prop_in: torch.Tensor, z: torch.Tensor, orient: torch.Tensor) -> ArtiestOut:
+        """The estimates from the inputs :meth:`PlannerModel.artiest_inputs` gives (``z``: the
+        history latent, ``orient``: the robot's orientation, which the "mono" variant adds to
+        the proprioceptive input)."""
         if self.mode == "mono":
-            a = self.ext(torch.cat([proprio, z, safe, orient], -1))
+            a = self.ext(torch.cat([prop_in, orient], -1))
             zero = torch.zeros_like(a[..., :1])
             return ArtiestOut(a, a, zero, a)
-        a_ext = self.ext(torch.cat([safe, orient, ee_pose], -1))
+        a_ext = self.ext(ext_in)
         if self.mode == "ext_only":
             zero = torch.zeros_like(a_ext[..., :1])
             return ArtiestOut(a_ext, a_ext, zero, a_ext)
-        a_prop = self.prop(torch.cat([proprio, z, safe], -1))
+        a_prop = self.prop(prop_in)
         gamma = torch.sigmoid(self.gate(torch.cat([z, a_ext, a_prop], -1)))
         return ArtiestOut(a_ext, a_prop, gamma, (1 - gamma) * a_ext + gamma * a_prop)
 
@@ -292,13 +310,28 @@ class PlannerModel(nn.Module):
         n = self.normalizer(obs)
         return {k: n[..., s] for k, s in self.sl.items()} | {"raw_" + k: obs[..., s] for k, s in self.sl.items()}
 
+    def artiest_inputs(self, g: dict[str, torch.Tensor], z: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """(exteroceptive, proprioceptive) estimator inputs from the groups ``g``
+        (:meth:`groups`) and the history latent ``z``, in ``ModelConfig.artiest_frame``."""
+        if self.cfg.artiest_frame == "panel":
+            n = g["raw_safe_handle"].shape[:-1]
+            handle = g["raw_safe_handle"].reshape(*n, -1, 3)
+            panel = g["raw_safe_panel"].reshape(*n, -1, 3)
+            centre = panel.mean(-2, keepdim=True)
+            safe = torch.cat([(handle - centre).flatten(-2), (panel - centre).flatten(-2)], -1) / PANEL_FRAME_SCALE_M
+            ext_in = torch.cat([safe, g["orientation"]], -1)
+            prop_in = torch.cat([g["proprio"], z, safe, g["raw_ee_to_handle"] / PANEL_FRAME_SCALE_M], -1)
+            return ext_in, prop_in
+        safe = torch.cat([g["safe_handle"], g["safe_panel"]], -1)
+        ext_in = torch.cat([safe, g["orientation"], g["proprio"][..., EE_POSE_IN_PROPRIO]], -1)
+        return ext_in, torch.cat([g["proprio"], z, safe], -1)
+
     def features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, ArtiestOut, dict[str, torch.Tensor]]:
         """(actor input, critic input, ArtIEst outputs, groups)."""
         g = self.groups(obs)
         mu, _ = self.vae.encode(g["history"])
-        safe = torch.cat([g["safe_handle"], g["safe_panel"]], -1)
-        ee_pose = g["proprio"][..., EE_POSE_IN_PROPRIO]
-        art = self.artiest(g["proprio"], mu.detach(), safe, g["orientation"], ee_pose)
+        ext_in, prop_in = self.artiest_inputs(g, mu.detach())
+        art = self.artiest(ext_in, prop_in, mu.detach(), g["orientation"])
         actor_in = torch.cat(
             [
                 g["proprio"],

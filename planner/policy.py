@@ -210,27 +210,35 @@ class OracleAlphaPlanner(LearnedPlanner):
     #: about an axis normal to it drawn once per episode (a steady direction error, as
     #: ArtIEst's on an unseen object); 0: the true alpha.
     alpha_error_rad: float = 0.0
+    #: Adds to :attr:`alpha_error_rad` an angle drawn once per episode from a half-normal
+    #: distribution of this scale [rad] (mean 0.8 x scale): errors of ArtIEst's kind and size,
+    #: for a student fitted to use alpha without trusting it more than ArtIEst deserves
+    #: (``planner.imitation --oracle-alpha-noise-deg``).
+    alpha_error_scale_rad: float = 0.0
     _error_dir: np.ndarray | None = None
+    _error_angle: float = 0.0
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
         self._alpha_world = None
-        self._error_dir = np.random.default_rng([seed, 7919]).normal(size=3)
+        rng = np.random.default_rng([seed, 7919])
+        self._error_dir = rng.normal(size=3)
+        self._error_angle = self.alpha_error_rad + self.alpha_error_scale_rad * abs(float(rng.normal()))
 
     def see_privileged(self, priv: Privileged) -> None:
         self._alpha_world = np.asarray(priv.alpha, dtype=float)
 
     def actor_alpha(self, state: RobotState) -> np.ndarray:
-        """The ground-truth alpha in the base frame (turned by :attr:`alpha_error_rad`), for
-        :meth:`decide`."""
+        """The ground-truth alpha in the base frame (turned by this episode's error angle:
+        :attr:`alpha_error_rad`, :attr:`alpha_error_scale_rad`), for :meth:`decide`."""
         if self._alpha_world is None:
             raise RuntimeError("OracleAlphaPlanner needs see_privileged before each act (openheart.evaluation)")
         alpha = self._alpha_world
-        if self.alpha_error_rad and self._error_dir is not None:
+        if self._error_angle and self._error_dir is not None:
             axis = np.cross(alpha, self._error_dir)
             n = float(np.linalg.norm(axis))
             if n > 1e-9:
-                alpha = axis_angle_matrix(axis / n, self.alpha_error_rad) @ alpha
+                alpha = axis_angle_matrix(axis / n, self._error_angle) @ alpha
         return quat_to_matrix(state.base_quat_xyzw).T @ alpha
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:

@@ -22,18 +22,31 @@ from typing import Any
 import torch
 
 from planner.geometry_bank import bank_geometry, bank_observations, ext_inputs, split_observations
-from planner.networks import direction_error_rad
+from planner.networks import ARTIEST_FRAMES, direction_error_rad
 
 
 def probe(
-    checkpoint: Path, bank: int, steps: int, seed: int, per_train: int = 20, per_test: int = 10
+    checkpoint: Path,
+    bank: int,
+    steps: int,
+    seed: int,
+    per_train: int = 20,
+    per_test: int = 10,
+    frame: str | None = None,
 ) -> dict[str, Any]:
+    """``frame`` (``ModelConfig.artiest_frame``) other than the checkpoint's: the probe fits a
+    freshly initialised estimator that reads that frame (its ``checkpoint_ext_err_rad`` is
+    then the untrained head's)."""
+    from planner.articulated import list_objects
+    from planner.consolidate import _reframed
     from planner.policy import LearnedPlanner
 
     torch.manual_seed(seed)
     t0 = time.time()
     lp = LearnedPlanner.from_checkpoint(checkpoint)
     model, cfg = lp.model, lp.cfg
+    if frame is not None and frame != cfg.model.artiest_frame:
+        model, cfg = _reframed(model, cfg, frame, seed)
 
     with torch.no_grad():
         i_tr, y_tr = ext_inputs(model, split_observations(cfg, "train", per_train, seed + 1))
@@ -55,16 +68,19 @@ def probe(
         loss.backward()
         opt.step()
     with torch.no_grad():
-        after = {
-            "train": float(direction_error_rad(net(i_tr), y_tr).mean()),
-            "test": float(direction_error_rad(net(i_te), y_te).mean()),
-        }
+        e_te = direction_error_rad(net(i_te), y_te)
+        after = {"train": float(direction_error_rad(net(i_tr), y_tr).mean()), "test": float(e_te.mean())}
+    names = [o.name for o in list_objects("test")]
+    per_object = {n: round(float(e_te[k * per_test : (k + 1) * per_test].mean()), 4) for k, n in enumerate(names)}
     return {
         "checkpoint": str(checkpoint),
+        "artiest_frame": cfg.model.artiest_frame,
         "bank_objects": bank,
         "fit_steps": steps,
         "checkpoint_ext_err_rad": before,
         "probe_ext_err_rad": after,
+        "probe_test_median_rad": float(e_te.median()),
+        "probe_ext_err_rad_per_test_object": per_object,
         "samples": {"train": len(i_tr), "test": len(i_te), "fit": len(i_fit)},
         "wall_s": time.time() - t0,
     }
@@ -78,9 +94,15 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--bank", type=int, default=0, help="extra generated training-range objects")
     p.add_argument("--steps", type=int, default=6000, help="Adam steps (batch 256)")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--frame",
+        choices=ARTIEST_FRAMES,
+        default=None,
+        help="fit a fresh estimator that reads this frame (ModelConfig.artiest_frame); default: the checkpoint's",
+    )
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
-    out = probe(a.checkpoint, a.bank, a.steps, a.seed)
+    out = probe(a.checkpoint, a.bank, a.steps, a.seed, frame=a.frame)
     print(json.dumps(out, indent=None if a.json else 2))
     return 0
 

@@ -57,3 +57,34 @@ def test_bank_fraction_is_checked() -> None:
     model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
     with pytest.raises(ValueError, match="bank_fraction"):
         fit(model, torch.zeros(4, model.layout.dim), epochs=1, lr=1e-4, seed=0, bank_fraction=1.0)
+
+
+def test_consolidation_into_the_panel_frame(tmp_path: Path) -> None:
+    """A fresh ArtIEst that reads the panel frame replaces the source's; the actor, critic, VAE
+    and normaliser are the source's, the config beside the result says "panel", and it loads."""
+    src = tmp_path / "src" / "planner.pt"
+    src.parent.mkdir()
+    shutil.copyfile(DEFAULT_CHECKPOINT, src)
+    shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
+    dst = tmp_path / "dst" / "planner.pt"
+    consolidate(src, dst, steps=6, epochs=1, workers=0, envs_per_worker=2, seed=0, test_starts=0, artiest_frame="panel")
+    a = torch.load(src, weights_only=False)["model"]
+    b = torch.load(dst, weights_only=False)["model"]
+    assert {k for k in a if not k.startswith("artiest.")} == {k for k in b if not k.startswith("artiest.")}
+    assert all(torch.equal(a[k], b[k]) for k in a if not k.startswith("artiest."))
+    assert a["artiest.ext.0.weight"].shape != b["artiest.ext.0.weight"].shape  # no EE pose in its input
+    lp = LearnedPlanner.from_checkpoint(dst)
+    assert lp.cfg.model.artiest_frame == "panel"
+    assert LearnedPlanner.from_checkpoint(src).cfg.model.artiest_frame == "base"
+    with pytest.raises(ValueError, match="own directory"):
+        consolidate(
+            dst,
+            dst.parent / "again.pt",
+            steps=2,
+            epochs=1,
+            workers=0,
+            envs_per_worker=1,
+            seed=0,
+            test_starts=0,
+            artiest_frame="base",
+        )

@@ -128,3 +128,35 @@ def test_the_oracle_can_turn_the_true_alpha_by_a_set_angle(tmp_path: Path) -> No
         assert np.arccos(np.clip(cos, -1, 1)) == pytest.approx(0.35, abs=1e-6)
     np.testing.assert_allclose(turned[0], turned[1])  # the same episode seed, the same error
     assert not np.allclose(turned[0], turned[2])
+
+
+def test_the_oracle_draws_a_half_normal_error_per_episode(tmp_path: Path) -> None:
+    """``alpha_error_scale_rad`` (``planner.imitation --oracle-alpha-noise-deg``): each episode's
+    alpha lies an angle off the truth that is fixed within the episode and drawn half-normal
+    across episodes (mean 0.8 x scale)."""
+    from planner.teacher import Privileged
+
+    obj = procedural_objects("test", tmp_path)[0]
+    state, perception = _state_and_perception(obj)
+    p = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    p.alpha_error_scale_rad = 0.3
+    truth = np.array([0.0, 0.0, -0.5])
+    priv = Privileged(np.zeros(3), np.eye(3), np.array([1.0, 0.0, 0.0]), False, truth)
+    angles = []
+    for seed in range(200):
+        p.reset(state, perception, seed=seed)
+        p.see_privileged(priv)
+        a = quat_to_matrix(state.base_quat_xyzw) @ p.actor_alpha(state)
+        b = quat_to_matrix(state.base_quat_xyzw) @ p.actor_alpha(state)
+        np.testing.assert_allclose(a, b)  # steady within the episode
+        angles.append(np.arccos(np.clip(a @ truth / (truth @ truth), -1.0, 1.0)))
+    assert min(angles) < 0.05 < 0.6 < max(angles)
+    assert np.mean(angles) == pytest.approx(0.3 * np.sqrt(2 / np.pi), rel=0.15)
+
+
+def test_imitation_refuses_oracle_noise_without_the_oracle(tmp_path: Path) -> None:
+    from openheart.errors import ConfigError
+    from planner.imitation import Round, run
+
+    with pytest.raises(ConfigError, match="oracle-alpha-noise-deg"):
+        run(DEFAULT_CHECKPOINT, tmp_path, [Round("ideal", 0.5, 1)], oracle_alpha_noise_deg=10.0)

@@ -7,7 +7,7 @@ import math
 import pytest
 import torch
 
-from planner.networks import ArtIEst, ArtiestOut, ModelConfig, artiest_loss, direction_error_rad
+from planner.networks import ArtIEst, ArtiestOut, ModelConfig, PlannerModel, artiest_loss, direction_error_rad
 from planner.ppo import RolloutStorage
 
 
@@ -41,8 +41,9 @@ def test_gate_mixes_between_estimates() -> None:
     cfg = ModelConfig()
     art = ArtIEst(cfg, safe_dim=6)
     b = 5
+    # exteroceptive input: SAFE (12) + orientation (5) + EE pose (9); proprioceptive: proprio (43) + z + SAFE
     out = art(
-        torch.randn(b, 43), torch.randn(b, cfg.latent_dim), torch.randn(b, 12), torch.randn(b, 5), torch.randn(b, 9)
+        torch.randn(b, 26), torch.randn(b, 43 + cfg.latent_dim + 12), torch.randn(b, cfg.latent_dim), torch.randn(b, 5)
     )
     assert torch.all((out.gamma >= 0) & (out.gamma <= 1))
     expect = (1 - out.gamma) * out.alpha_ext + out.gamma * out.alpha_prop
@@ -63,8 +64,30 @@ def test_prop_loss_only_while_opening() -> None:
 def test_ablation_variants() -> None:
     for mode in ("mono", "ext_only"):
         art = ArtIEst(ModelConfig(artiest_mode=mode), safe_dim=6)
-        out = art(torch.randn(3, 43), torch.randn(3, 16), torch.randn(3, 12), torch.randn(3, 5), torch.randn(3, 9))
+        out = art(torch.randn(3, 26), torch.randn(3, 43 + 16 + 12), torch.randn(3, 16), torch.randn(3, 5))
         torch.testing.assert_close(out.alpha_mix, out.alpha_ext)
+
+
+def test_panel_frame_estimate_does_not_depend_on_where_the_object_stands() -> None:
+    """In the panel frame, moving the object (all SAFE points and the handle with them) leaves
+    the exteroceptive estimate unchanged; in the base frame it does not."""
+    from planner.observations import ObsLayout
+
+    layout = ObsLayout(safe_dim=3 * 8)
+    sl = layout.slices()
+    obs = torch.randn(4, layout.dim)
+    shift = torch.tensor([0.7, -0.4, 0.25]).repeat(8)
+    moved = obs.clone()
+    moved[:, sl["safe_handle"]] += shift
+    moved[:, sl["safe_panel"]] += shift
+    for frame, same in (("panel", True), ("base", False)):
+        torch.manual_seed(0)
+        model = PlannerModel(ModelConfig(artiest_frame=frame), layout)
+        a = model.features(obs)[2].alpha_ext
+        b = model.features(moved)[2].alpha_ext
+        assert torch.allclose(a, b, atol=1e-5) is same, frame
+    with pytest.raises(ValueError, match="artiest_frame"):
+        ArtIEst(ModelConfig(artiest_frame="world"), safe_dim=6)
 
 
 def test_direction_error() -> None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from planner.geometry_bank import bank_geometry
 from planner.policy import DEFAULT_CHECKPOINT
@@ -24,3 +25,11 @@ def test_probe_reports_errors_in_range() -> None:
         for split in ("train", "test"):
             assert 0.0 <= out[group][split] <= np.pi
     assert out["samples"] == {"train": 45, "test": 30, "fit": 45 + 8}
+
+
+def test_probe_in_the_panel_frame_reports_each_test_object() -> None:
+    out = probe(DEFAULT_CHECKPOINT, bank=0, steps=5, seed=0, per_train=1, per_test=1, frame="panel")
+    assert out["artiest_frame"] == "panel"
+    per = out["probe_ext_err_rad_per_test_object"]
+    assert len(per) == 30 and all(0.0 <= e <= np.pi for e in per.values())
+    assert np.mean(list(per.values())) == pytest.approx(out["probe_ext_err_rad"]["test"], abs=1e-3)
