@@ -35,9 +35,19 @@ from planner.config import save_config
 from planner.networks import ARTIEST_FRAMES, PlannerModel, artiest_loss, direction_error_rad
 
 
-def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_worker: int, seed: int) -> torch.Tensor:
+def collect(
+    model: PlannerModel,
+    cfg: Any,
+    steps: int,
+    workers: int,
+    envs_per_worker: int,
+    seed: int,
+    oracle_alpha: bool = False,
+) -> torch.Tensor:
     """(N, obs_dim) observations from ``steps`` steps of every env; half the envs act with the
-    policy mean (as in evaluation), half sample (as in training)."""
+    policy mean (as in evaluation), half sample (as in training). ``oracle_alpha``: the actor
+    acts on the true alpha in place of ``alpha_mix`` (a student fitted with ``planner.imitation
+    --oracle-alpha`` then opens, and the pool holds its pulls)."""
     from tqdm import tqdm
 
     from planner.articulated import list_objects
@@ -52,7 +62,9 @@ def collect(model: PlannerModel, cfg: Any, steps: int, workers: int, envs_per_wo
         rows = []
         for _ in tqdm(range(steps), desc="collect", unit="step"):
             with torch.no_grad():
-                actor_in, _, _, _ = model.features(obs)
+                actor_in, _, _, g = model.features(obs)
+                if oracle_alpha:
+                    actor_in[..., model.alpha_in_actor] = g["raw_alpha_gt"]
                 dist = model.distribution(actor_in)
                 act = torch.where(mean_mask, dist.mean, dist.sample())
             rows.append(obs)
@@ -119,7 +131,7 @@ def fit(
     return out
 
 
-def _reframed(model: PlannerModel, cfg: Any, frame: str, seed: int) -> tuple[PlannerModel, Any]:
+def with_fresh_artiest(model: PlannerModel, cfg: Any, frame: str, seed: int) -> tuple[PlannerModel, Any]:
     """A copy of ``model`` (and ``cfg``) whose ArtIEst reads ``frame``, freshly initialised
     (seeded); every other weight is ``model``'s."""
     new_cfg = replace(cfg, model=replace(cfg.model, artiest_frame=frame))
@@ -145,6 +157,7 @@ def consolidate(
     bank_fraction: float = 0.25,
     test_starts: int = 10,
     artiest_frame: str | None = None,
+    oracle_alpha: bool = False,
 ) -> dict:
     """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``.
 
@@ -165,9 +178,9 @@ def consolidate(
     model, cfg = lp.model, lp.cfg
     d = torch.load(src, map_location="cpu", weights_only=False)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
-    obs = collect(model, cfg, steps, workers, envs_per_worker, seed)
+    obs = collect(model, cfg, steps, workers, envs_per_worker, seed, oracle_alpha)
     if reframed:
-        model, cfg = _reframed(model, cfg, str(artiest_frame), seed)
+        model, cfg = with_fresh_artiest(model, cfg, str(artiest_frame), seed)
     bank_obs = bank_observations(cfg, bank_geometry(bank), bank_starts, seed + 3) if bank > 0 else None
     test_obs = split_observations(cfg, "test", test_starts, seed + 2) if test_starts > 0 else None
     report = fit(
@@ -198,6 +211,7 @@ def consolidate(
         "bank_starts": bank_starts,
         "bank_fraction": bank_fraction,
         "artiest_frame": cfg.model.artiest_frame,
+        "collect_oracle_alpha": oracle_alpha,
         **report,
     }
     dst.parent.mkdir(parents=True, exist_ok=True)
@@ -229,6 +243,12 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="refit a fresh ArtIEst that reads this frame (ModelConfig.artiest_frame); default: the source's",
     )
+    p.add_argument(
+        "--collect-oracle-alpha",
+        action="store_true",
+        help="the source's actor collects acting on the true alpha (a student fitted with planner.imitation "
+        "--oracle-alpha), so the pool holds its pulls",
+    )
     p.add_argument("--bank-fraction", type=float, default=0.25, help="share of every epoch drawn from the bank")
     p.add_argument("--test-starts", type=int, default=10, help="episode starts per test object for the report (0: off)")
     a = p.parse_args(argv)
@@ -247,6 +267,7 @@ def main(argv: list[str] | None = None) -> int:
         bank_fraction=a.bank_fraction,
         test_starts=a.test_starts,
         artiest_frame=a.artiest_frame,
+        oracle_alpha=a.collect_oracle_alpha,
     )
     print(json.dumps(out, indent=2))
     return 0

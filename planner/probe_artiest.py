@@ -33,20 +33,21 @@ def probe(
     per_train: int = 20,
     per_test: int = 10,
     frame: str | None = None,
+    fresh: bool = False,
 ) -> dict[str, Any]:
-    """``frame`` (``ModelConfig.artiest_frame``) other than the checkpoint's: the probe fits a
-    freshly initialised estimator that reads that frame (its ``checkpoint_ext_err_rad`` is
-    then the untrained head's)."""
+    """``frame`` (``ModelConfig.artiest_frame``) other than the checkpoint's, or ``fresh``: the
+    probe fits a freshly initialised estimator (reading ``frame``, default the checkpoint's)
+    instead of the checkpoint's own; its ``checkpoint_ext_err_rad`` is then the untrained head's."""
     from planner.articulated import list_objects
-    from planner.consolidate import _reframed
+    from planner.consolidate import with_fresh_artiest
     from planner.policy import LearnedPlanner
 
     torch.manual_seed(seed)
     t0 = time.time()
     lp = LearnedPlanner.from_checkpoint(checkpoint)
     model, cfg = lp.model, lp.cfg
-    if frame is not None and frame != cfg.model.artiest_frame:
-        model, cfg = _reframed(model, cfg, frame, seed)
+    if fresh or (frame is not None and frame != cfg.model.artiest_frame):
+        model, cfg = with_fresh_artiest(model, cfg, frame or cfg.model.artiest_frame, seed)
 
     with torch.no_grad():
         i_tr, y_tr = ext_inputs(model, split_observations(cfg, "train", per_train, seed + 1))
@@ -75,6 +76,7 @@ def probe(
     return {
         "checkpoint": str(checkpoint),
         "artiest_frame": cfg.model.artiest_frame,
+        "fresh": fresh or cfg.model.artiest_frame != lp.cfg.model.artiest_frame,
         "bank_objects": bank,
         "fit_steps": steps,
         "checkpoint_ext_err_rad": before,
@@ -100,9 +102,10 @@ def main(argv: list[str] | None = None) -> int:
         default=None,
         help="fit a fresh estimator that reads this frame (ModelConfig.artiest_frame); default: the checkpoint's",
     )
+    p.add_argument("--fresh", action="store_true", help="fit a freshly initialised estimator, not the checkpoint's")
     p.add_argument("--json", action="store_true")
     a = p.parse_args(argv)
-    out = probe(a.checkpoint, a.bank, a.steps, a.seed, frame=a.frame)
+    out = probe(a.checkpoint, a.bank, a.steps, a.seed, frame=a.frame, fresh=a.fresh)
     print(json.dumps(out, indent=None if a.json else 2))
     return 0
 

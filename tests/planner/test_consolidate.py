@@ -88,3 +88,16 @@ def test_consolidation_into_the_panel_frame(tmp_path: Path) -> None:
             test_starts=0,
             artiest_frame="base",
         )
+
+
+def test_collection_can_act_on_the_true_alpha(tmp_path: Path) -> None:
+    """``--collect-oracle-alpha``: the same seed, the actor fed the true alpha, other rollouts
+    (the first step's observations agree, later ones not); the report records it."""
+    from planner.consolidate import collect
+
+    lp = LearnedPlanner.from_checkpoint(Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt")
+    a = collect(lp.model, lp.cfg, steps=8, workers=0, envs_per_worker=2, seed=0)
+    b = collect(lp.model, lp.cfg, steps=8, workers=0, envs_per_worker=2, seed=0, oracle_alpha=True)
+    assert a.shape == b.shape == (16, lp.model.layout.dim)
+    torch.testing.assert_close(a[:2], b[:2])
+    assert not torch.allclose(a[-2:], b[-2:])
