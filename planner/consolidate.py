@@ -169,12 +169,10 @@ def consolidate(
 
     t0 = time.time()
     torch.manual_seed(seed)
-    lp = LearnedPlanner.from_checkpoint(src)
+    lp = LearnedPlanner.from_checkpoint(src)  # checks the checkpoint against its config.json
     reframed = artiest_frame is not None and artiest_frame != lp.cfg.model.artiest_frame
     if reframed and dst.parent.resolve() == src.parent.resolve():
-        raise ValueError(
-            "a consolidation into another ArtIEst frame needs its own directory (config.json changes)"
-        )  # checks the checkpoint against its config.json
+        raise ValueError("a consolidation into another ArtIEst frame needs its own directory (config.json changes)")
     model, cfg = lp.model, lp.cfg
     d = torch.load(src, map_location="cpu", weights_only=False)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
