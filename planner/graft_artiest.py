@@ -24,12 +24,13 @@ from planner.config import save_config
 
 def graft(student: Path, artiest_from: Path, dst: Path) -> dict[str, str]:
     """Write ``dst`` (and its config.json): ``student``'s weights with ``artiest_from``'s ArtIEst
-    (and its ``artiest_frame``/``artiest_mode``/widths). Refuses to overwrite either source."""
+    (and its ``artiest_frame``/``artiest_mode``/widths). Refuses to write into either source's
+    directory (their config.json)."""
     from openheart.errors import ConfigError
     from planner.networks import PlannerModel
     from planner.policy import LearnedPlanner
 
-    if dst.resolve() in (student.resolve(), artiest_from.resolve()) or dst.parent.resolve() == student.parent.resolve():
+    if dst.parent.resolve() in (student.parent.resolve(), artiest_from.parent.resolve()):
         raise ConfigError(f"{dst}: write the grafted planner to a directory of its own")
     s, a = LearnedPlanner.from_checkpoint(student), LearnedPlanner.from_checkpoint(artiest_from)
     if s.model.layout != a.model.layout:

@@ -91,8 +91,8 @@ def test_consolidation_into_the_panel_frame(tmp_path: Path) -> None:
 
 
 def test_collection_can_act_on_the_true_alpha(tmp_path: Path) -> None:
-    """``--collect-oracle-alpha``: the same seed, the actor fed the true alpha, other rollouts
-    (the first step's observations agree, later ones not); the report records it."""
+    """``--collect-oracle-alpha``: from the same seed, with the actor fed the true alpha, the
+    rollouts differ (the first step's observations agree, later ones do not)."""
     from planner.consolidate import collect
 
     lp = LearnedPlanner.from_checkpoint(Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt")

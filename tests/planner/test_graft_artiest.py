@@ -30,3 +30,5 @@ def test_graft_takes_the_estimator_from_one_and_the_rest_from_the_other(tmp_path
         assert torch.equal(v, want), k
     with pytest.raises(ConfigError, match="directory of its own"):
         graft(ORACLE, src, ORACLE.parent / "other.pt")
+    with pytest.raises(ConfigError, match="directory of its own"):
+        graft(ORACLE, src, src.parent / "other.pt")
