@@ -12,11 +12,17 @@ from planner.consolidate import consolidate, fit
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
 
-def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
+def _copied_checkpoint(tmp_path: Path) -> Path:
+    """The committed checkpoint and its config.json, copied to ``tmp_path/src``."""
     src = tmp_path / "src" / "planner.pt"
     src.parent.mkdir()
     shutil.copyfile(DEFAULT_CHECKPOINT, src)
     shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
+    return src
+
+
+def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
+    src = _copied_checkpoint(tmp_path)
     dst = tmp_path / "dst" / "planner.pt"
     out = consolidate(src, dst, steps=12, epochs=2, workers=0, envs_per_worker=4, seed=0, test_starts=1)
     assert out["samples"] == 48
@@ -31,10 +37,7 @@ def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
 
 
 def test_consolidation_with_a_geometry_bank(tmp_path: Path) -> None:
-    src = tmp_path / "src" / "planner.pt"
-    src.parent.mkdir()
-    shutil.copyfile(DEFAULT_CHECKPOINT, src)
-    shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
+    src = _copied_checkpoint(tmp_path)
     out = consolidate(
         src,
         tmp_path / "dst.pt",
@@ -62,10 +65,7 @@ def test_bank_fraction_is_checked() -> None:
 def test_consolidation_into_the_panel_frame(tmp_path: Path) -> None:
     """A fresh ArtIEst that reads the panel frame replaces the source's; the actor, critic, VAE
     and normaliser are the source's, the config beside the result says "panel", and it loads."""
-    src = tmp_path / "src" / "planner.pt"
-    src.parent.mkdir()
-    shutil.copyfile(DEFAULT_CHECKPOINT, src)
-    shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
+    src = _copied_checkpoint(tmp_path)
     dst = tmp_path / "dst" / "planner.pt"
     consolidate(src, dst, steps=6, epochs=1, workers=0, envs_per_worker=2, seed=0, test_starts=0, artiest_frame="panel")
     a = torch.load(src, weights_only=False)["model"]
