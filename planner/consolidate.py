@@ -16,6 +16,10 @@ object generator from the training ranges (:mod:`planner.geometry_bank`), oversa
 the probe says limits it on unseen objects. The report gives the direction error of
 ``alpha_mix`` on held-out rollouts and at episode start on the test objects (never fitted).
 
+With ``--pull-bank N`` the pool also holds ``--pull-bank-steps`` steps per env of the policy
+on N such generated objects: pulls on far more geometry than the training objects', for the
+proprioceptive estimator, which learns the opening from them (docs/planner.md, "Stage 25").
+
 ``python -m planner.consolidate SRC.pt DST.pt --steps 1500 --epochs 8 --bank 1500``
 """
 
@@ -24,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import shutil
+import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
@@ -43,18 +48,20 @@ def collect(
     envs_per_worker: int,
     seed: int,
     oracle_alpha: bool = False,
+    objects: list | None = None,
 ) -> torch.Tensor:
     """(N, obs_dim) observations from ``steps`` steps of every env; half the envs act with the
     policy mean (as in evaluation), half sample (as in training). ``oracle_alpha``: the actor
     acts on the true alpha in place of ``alpha_mix`` (a student fitted with ``planner.imitation
-    --oracle-alpha`` then opens, and the pool holds its pulls)."""
+    --oracle-alpha`` then opens, and the pool holds its pulls). ``objects``: where to collect
+    (default: the objects of ``cfg.split``)."""
     from tqdm import tqdm
 
     from planner.articulated import list_objects
     from planner.env import Curriculum
     from planner.vecenv import VecEnv
 
-    env = VecEnv(list_objects(cfg.split), cfg.env, envs_per_worker, workers, seed)
+    env = VecEnv(objects if objects is not None else list_objects(cfg.split), cfg.env, envs_per_worker, workers, seed)
     try:
         env.set_curriculum(Curriculum(1.0, 1.0, 1.0))  # the paper's start distribution, the legged trunk limits
         obs = torch.from_numpy(env.reset()).float()
@@ -101,16 +108,19 @@ def fit(
         repeats = max(1, round(bank_fraction / (1.0 - bank_fraction) * len(train) / len(bank)))
         train = torch.cat([train, bank.repeat(repeats, 1)])
 
-    def err(x: torch.Tensor) -> float:
+    def err(x: torch.Tensor, opening: bool = False) -> float:
+        """Mean direction error of alpha_mix on ``x`` (only its rows of an opening object)."""
         with torch.no_grad():
             out = []
             for i in range(0, len(x), 4096):
                 xb = x[i : i + 4096]
                 _, _, art, g = model.features(xb)
-                out.append(direction_error_rad(art.alpha_mix, g["raw_alpha_gt"]))
-            return float(torch.cat(out).mean())
+                e = direction_error_rad(art.alpha_mix, g["raw_alpha_gt"])
+                out.append(e[g["raw_opening_mask"][:, 0] > 0.5] if opening else e)
+            e = torch.cat(out)
+            return float(e.mean()) if len(e) else float("nan")
 
-    before = err(val)
+    before, open_before = err(val), err(val, opening=True)
     test_before = err(test) if test is not None else None
     opt = torch.optim.Adam(model.artiest.parameters(), lr=lr)
     for _ in range(epochs):
@@ -123,7 +133,13 @@ def fit(
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.artiest.parameters(), 1.0)
             opt.step()
-    out: dict[str, Any] = {"samples": len(obs), "val_err_before_rad": before, "val_err_after_rad": err(val)}
+    out: dict[str, Any] = {
+        "samples": len(obs),
+        "val_err_before_rad": before,
+        "val_err_after_rad": err(val),
+        "val_opening_err_before_rad": open_before,
+        "val_opening_err_after_rad": err(val, opening=True),
+    }
     if bank is not None:
         out["bank_samples"] = len(bank)
     if test is not None:
@@ -158,8 +174,13 @@ def consolidate(
     test_starts: int = 10,
     artiest_frame: str | None = None,
     oracle_alpha: bool = False,
+    pull_bank: int = 0,
+    pull_bank_steps: int = 7500,
 ) -> dict:
     """Collect ``steps`` steps per env with ``src``'s policy, refit ArtIEst, write ``dst``.
+
+    ``pull_bank`` > 0: also ``pull_bank_steps`` steps per env on that many generated objects
+    (:func:`planner.geometry_bank.bank_objects`, the bank's first ones).
 
     ``artiest_frame`` (``ModelConfig.artiest_frame``) other than the source's: the rollouts are
     collected with the source's ArtIEst, which is then replaced by a freshly initialised one
@@ -177,6 +198,14 @@ def consolidate(
     d = torch.load(src, map_location="cpu", weights_only=False)
     frozen = {k: v.clone() for k, v in model.state_dict().items() if not k.startswith("artiest.")}
     obs = collect(model, cfg, steps, workers, envs_per_worker, seed, oracle_alpha)
+    if pull_bank > 0:
+        from planner.geometry_bank import bank_objects
+
+        with tempfile.TemporaryDirectory(prefix="openheart_bank_") as folder:
+            objs = bank_objects(pull_bank, Path(folder))
+            pulls = collect(model, cfg, pull_bank_steps, workers, envs_per_worker, seed + 5, oracle_alpha, objs)
+        obs = torch.cat([obs, pulls])
+        del pulls
     if reframed:
         model, cfg = with_fresh_artiest(model, cfg, str(artiest_frame), seed)
     bank_obs = bank_observations(cfg, bank_geometry(bank), bank_starts, seed + 3) if bank > 0 else None
@@ -210,6 +239,8 @@ def consolidate(
         "bank_fraction": bank_fraction,
         "artiest_frame": cfg.model.artiest_frame,
         "collect_oracle_alpha": oracle_alpha,
+        "pull_bank": pull_bank,
+        "pull_bank_steps": pull_bank_steps if pull_bank > 0 else 0,
         **report,
     }
     dst.parent.mkdir(parents=True, exist_ok=True)
@@ -247,11 +278,20 @@ def main(argv: list[str] | None = None) -> int:
         help="the source's actor collects acting on the true alpha (a student fitted with planner.imitation "
         "--oracle-alpha), so the pool holds its pulls",
     )
+    p.add_argument(
+        "--pull-bank",
+        type=int,
+        default=0,
+        help="also collect on this many generated training-range objects (pulls for the proprioceptive estimator)",
+    )
+    p.add_argument("--pull-bank-steps", type=int, default=7500, help="steps per env on the --pull-bank objects")
     p.add_argument("--bank-fraction", type=float, default=0.25, help="share of every epoch drawn from the bank")
     p.add_argument("--test-starts", type=int, default=10, help="episode starts per test object for the report (0: off)")
     a = p.parse_args(argv)
     if a.bank < 0 or a.bank_starts < 1 or not 0.0 <= a.bank_fraction < 1.0:
         p.error("--bank must be >= 0, --bank-starts >= 1 and --bank-fraction in [0, 1)")
+    if a.pull_bank < 0 or a.pull_bank_steps < 1:
+        p.error("--pull-bank must be >= 0 and --pull-bank-steps >= 1")
     out = consolidate(
         a.src,
         a.dst,
@@ -266,6 +306,8 @@ def main(argv: list[str] | None = None) -> int:
         test_starts=a.test_starts,
         artiest_frame=a.artiest_frame,
         oracle_alpha=a.collect_oracle_alpha,
+        pull_bank=a.pull_bank,
+        pull_bank_steps=a.pull_bank_steps,
     )
     print(json.dumps(out, indent=2))
     return 0

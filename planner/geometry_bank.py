@@ -8,30 +8,59 @@ or probe the exteroceptive estimator on far more geometry than the 45 training o
 
 from __future__ import annotations
 
-from typing import Any
+from collections.abc import Iterator
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
 
 from planner.networks import PlannerModel
 
+if TYPE_CHECKING:
+    from openheart.objects_format import ObjectAnnotation
+    from planner.articulated import Articulated
 
-def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
-    """(handle corners, panel corners, alpha) of ``n`` generated objects, cycling over the
-    15 (articulation, handle) types, drawn from the training ranges."""
+
+def _draws(n: int, seed0: int) -> Iterator[tuple[str, str, ObjectAnnotation]]:
+    """(name, MJCF text, annotation) of ``n`` generated objects, cycling over the 15
+    (articulation, handle) types, drawn from the training ranges (seeds ``seed0 + k``)."""
     from assets.build import build
     from assets.sampling import cycled_type, sample_object
 
-    out: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-    k = 0
-    while len(out) < n:
+    got, k = 0, 0
+    while got < n:
         joint_type, direction, handle = cycled_type(k)
+        name = f"bank_{k}"
         try:
-            _, ann = build(sample_object(f"bank_{k}", "train", seed0 + k, joint_type, direction, handle))
-            out.append((ann.handle_corners_world, ann.panel_corners_world, ann.alpha_world))
+            xml, ann = build(sample_object(name, "train", seed0 + k, joint_type, direction, handle))
         except RuntimeError:
-            pass  # no valid draw for this seed
+            k += 1
+            continue  # no valid draw for this seed
+        yield name, xml, ann
+        got += 1
         k += 1
+
+
+def bank_geometry(n: int, seed0: int = 20000) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """(handle corners, panel corners, alpha) of ``n`` generated objects (:func:`_draws`)."""
+    return [(a.handle_corners_world, a.panel_corners_world, a.alpha_world) for _, _, a in _draws(n, seed0)]
+
+
+def bank_objects(n: int, folder: Path, seed0: int = 20000) -> list[Articulated]:
+    """The same ``n`` generated objects as :func:`bank_geometry`, as simulated objects: their
+    models and annotations are written to ``folder`` (which must exist) and loaded back through
+    the object catalogue's checks, so an environment can open them."""
+    from assets.generate import write_json
+    from openheart.objects import load_object
+    from openheart.objects_format import annotation_to_dict
+    from planner.articulated import from_catalogue
+
+    out = []
+    for name, xml, ann in _draws(n, seed0):
+        (folder / f"{name}.xml").write_text(xml, encoding="utf-8")
+        write_json(folder / f"{name}.json", annotation_to_dict(ann, f"{name}.xml"))
+        out.append(from_catalogue(load_object(folder / f"{name}.json")))
     return out
 
 

@@ -101,3 +101,44 @@ def test_collection_can_act_on_the_true_alpha(tmp_path: Path) -> None:
     assert a.shape == b.shape == (16, lp.model.layout.dim)
     torch.testing.assert_close(a[:2], b[:2])
     assert not torch.allclose(a[-2:], b[-2:])
+
+
+def test_bank_objects_are_the_bank_geometry_and_open_in_an_environment(tmp_path: Path) -> None:
+    import numpy as np
+
+    from planner.articulated import xi_norm
+    from planner.env import OpeningEnv
+    from planner.geometry_bank import bank_geometry, bank_objects
+
+    objs = bank_objects(3, tmp_path)
+    assert len(objs) == 3 and len(list(tmp_path.glob("*.json"))) == 3
+    for obj, (handle, panel, alpha) in zip(objs, bank_geometry(3), strict=True):
+        np.testing.assert_allclose(obj.handle_corners_world, handle)
+        np.testing.assert_allclose(obj.panel_corners_world, panel)
+        np.testing.assert_allclose(obj.alpha_world, alpha)
+    cfg = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).cfg
+    env = OpeningEnv(objs, cfg.env, seed=0)
+    env.reset(1)
+    assert env.sim.obj.name == objs[1].name
+    env.step(np.zeros(10, dtype=np.float32))
+    assert xi_norm(env.sim.obj, float(env.sim.tracker.data.qpos[env.sim.joint.qpos])) < 0.05  # closed at the start
+
+
+def test_consolidation_with_pulls_on_generated_objects(tmp_path: Path) -> None:
+    src = _copied_checkpoint(tmp_path)
+    out = consolidate(
+        src,
+        tmp_path / "dst.pt",
+        steps=4,
+        epochs=1,
+        workers=0,
+        envs_per_worker=2,
+        seed=0,
+        test_starts=0,
+        pull_bank=2,
+        pull_bank_steps=3,
+    )
+    assert out["samples"] == 2 * 4 + 2 * 3  # the training objects' steps, then the generated objects'
+    meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
+    assert meta["pull_bank"] == 2 and meta["pull_bank_steps"] == 3
+    assert "val_opening_err_after_rad" in out  # nan: a closed object has no opening rows
