@@ -32,12 +32,15 @@ import tempfile
 import time
 from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import torch
 
 from planner.config import save_config
 from planner.networks import ARTIEST_FRAMES, PlannerModel, artiest_loss, direction_error_rad
+
+if TYPE_CHECKING:
+    from planner.articulated import Articulated
 
 
 def collect(
@@ -48,7 +51,7 @@ def collect(
     envs_per_worker: int,
     seed: int,
     oracle_alpha: bool = False,
-    objects: list | None = None,
+    objects: list[Articulated] | None = None,
 ) -> torch.Tensor:
     """(N, obs_dim) observations from ``steps`` steps of every env; half the envs act with the
     policy mean (as in evaluation), half sample (as in training). ``oracle_alpha``: the actor

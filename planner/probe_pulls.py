@@ -31,11 +31,13 @@ ORACLE_STUDENT = Path(__file__).parent / "checkpoints" / "oracle_alpha" / "stude
 def pulls(
     collector: Path, split: str, steps: int, seed: int, workers: int = 2, envs_per_worker: int = 24
 ) -> torch.Tensor:
-    """Observations of ``steps`` steps per env of ``collector``'s actor on the true alpha."""
+    """Observations of ``steps`` steps per env of ``collector``'s actor on the true alpha (the
+    sampling half of the envs draws from torch's generator, seeded with ``seed``)."""
     from planner.consolidate import collect
     from planner.policy import LearnedPlanner
 
     lp = LearnedPlanner.from_checkpoint(collector)
+    torch.manual_seed(seed)
     return collect(lp.model, replace(lp.cfg, split=split), steps, workers, envs_per_worker, seed, oracle_alpha=True)
 
 

@@ -23,6 +23,12 @@ def test_read_reports_each_estimate_on_the_same_rows() -> None:
     assert 0.0 <= a["gamma_closed"] <= 1.0
 
 
+def test_pulls_are_reproducible() -> None:
+    a = pulls(ORACLE_STUDENT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
+    b = pulls(ORACLE_STUDENT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
+    assert torch.equal(a, b)
+
+
 def test_read_tells_estimators_apart(tmp_path: Path) -> None:
     """A checkpoint whose proprioceptive head is zeroed reads a different alpha_prop error, the
     same alpha_ext error."""
