@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 import shutil
 from pathlib import Path
 
@@ -141,4 +142,5 @@ def test_consolidation_with_pulls_on_generated_objects(tmp_path: Path) -> None:
     assert out["samples"] == 2 * 4 + 2 * 3  # the training objects' steps, then the generated objects'
     meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
     assert meta["pull_bank"] == 2 and meta["pull_bank_steps"] == 3
-    assert "val_opening_err_after_rad" in out  # nan: a closed object has no opening rows
+    assert math.isnan(out["val_opening_err_after_rad"])  # four steps open nothing: no held-out opening rows
+    assert 0.0 <= out["val_err_after_rad"] <= torch.pi
