@@ -111,20 +111,20 @@ def fit(
         repeats = max(1, round(bank_fraction / (1.0 - bank_fraction) * len(train) / len(bank)))
         train = torch.cat([train, bank.repeat(repeats, 1)])
 
-    def err(x: torch.Tensor, opening: bool = False) -> float:
-        """Mean direction error of alpha_mix on ``x`` (only its rows of an opening object)."""
+    def err(x: torch.Tensor) -> tuple[float, float]:
+        """Mean direction error of alpha_mix on ``x``, and on its rows of an opening object (nan
+        without any)."""
         with torch.no_grad():
-            out = []
+            errs, opening = [], []
             for i in range(0, len(x), 4096):
-                xb = x[i : i + 4096]
-                _, _, art, g = model.features(xb)
-                e = direction_error_rad(art.alpha_mix, g["raw_alpha_gt"])
-                out.append(e[g["raw_opening_mask"][:, 0] > 0.5] if opening else e)
-            e = torch.cat(out)
-            return float(e.mean()) if len(e) else float("nan")
+                _, _, art, g = model.features(x[i : i + 4096])
+                errs.append(direction_error_rad(art.alpha_mix, g["raw_alpha_gt"]))
+                opening.append(g["raw_opening_mask"][:, 0] > 0.5)
+            e, m = torch.cat(errs), torch.cat(opening)
+            return float(e.mean()), float(e[m].mean()) if m.any() else float("nan")
 
-    before, open_before = err(val), err(val, opening=True)
-    test_before = err(test) if test is not None else None
+    before, open_before = err(val)
+    test_before = err(test)[0] if test is not None else None
     opt = torch.optim.Adam(model.artiest.parameters(), lr=lr)
     for _ in range(epochs):
         order = torch.randperm(len(train), generator=gen)
@@ -136,17 +136,18 @@ def fit(
             loss.backward()
             torch.nn.utils.clip_grad_norm_(model.artiest.parameters(), 1.0)
             opt.step()
+    after, open_after = err(val)
     out: dict[str, Any] = {
         "samples": len(obs),
         "val_err_before_rad": before,
-        "val_err_after_rad": err(val),
+        "val_err_after_rad": after,
         "val_opening_err_before_rad": open_before,
-        "val_opening_err_after_rad": err(val, opening=True),
+        "val_opening_err_after_rad": open_after,
     }
     if bank is not None:
         out["bank_samples"] = len(bank)
     if test is not None:
-        out.update({"test_start_err_before_rad": test_before, "test_start_err_after_rad": err(test)})
+        out.update({"test_start_err_before_rad": test_before, "test_start_err_after_rad": err(test)[0]})
     return out
 
 

@@ -24,6 +24,9 @@ if TYPE_CHECKING:
     from planner.teacher import Privileged
 
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "planner.pt"
+#: A diagnostic: the student fitted and run on the true alpha (``planner.imitation --oracle-alpha``;
+#: docs/planner.md, "Stage 23"). Not deployable.
+ORACLE_STUDENT_CHECKPOINT = DEFAULT_CHECKPOINT.parent / "oracle_alpha" / "student.pt"
 
 #: Observation channels whose training variance is below this are held at their training mean
 #: at deployment (the idealised tracker's trunk never rolls, pitches or bobs; on the legged robot

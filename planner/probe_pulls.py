@@ -23,9 +23,7 @@ from typing import Any
 import torch
 
 from planner.networks import direction_error_rad
-
-#: The default collector: a student that acts on the true alpha (docs/planner.md, "Stage 23").
-ORACLE_STUDENT = Path(__file__).parent / "checkpoints" / "oracle_alpha" / "student.pt"
+from planner.policy import ORACLE_STUDENT_CHECKPOINT
 
 
 def pulls(
@@ -71,7 +69,10 @@ def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("checkpoints", type=Path, nargs="+", help="checkpoints whose ArtIEst to read")
     p.add_argument(
-        "--collector", type=Path, default=ORACLE_STUDENT, help="checkpoint whose actor pulls (on the true alpha)"
+        "--collector",
+        type=Path,
+        default=ORACLE_STUDENT_CHECKPOINT,
+        help="checkpoint whose actor pulls (on the true alpha)",
     )
     p.add_argument("--split", choices=("train", "test"), default="test")
     p.add_argument("--steps", type=int, default=750, help="steps per env (750: one 15 s episode)")

@@ -10,7 +10,7 @@ import pytest
 import torch
 
 from planner.consolidate import consolidate, fit
-from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+from planner.policy import DEFAULT_CHECKPOINT, ORACLE_STUDENT_CHECKPOINT, LearnedPlanner
 
 
 def _copied_checkpoint(tmp_path: Path) -> Path:
@@ -20,6 +20,15 @@ def _copied_checkpoint(tmp_path: Path) -> Path:
     shutil.copyfile(DEFAULT_CHECKPOINT, src)
     shutil.copyfile(DEFAULT_CHECKPOINT.parent / "config.json", src.parent / "config.json")
     return src
+
+
+def _tiny_consolidation(tmp_path: Path, **options: object) -> tuple[dict, dict]:
+    """(report, recorded metadata) of a consolidation of the committed checkpoint into
+    ``tmp_path/dst.pt``: 2 envs in-process, 4 steps, one epoch, no test report, plus ``options``."""
+    kwargs: dict = {"steps": 4, "epochs": 1, "workers": 0, "envs_per_worker": 2, "seed": 0, "test_starts": 0} | options
+    out = consolidate(_copied_checkpoint(tmp_path), tmp_path / "dst.pt", **kwargs)
+    meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
+    return out, meta
 
 
 def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
@@ -38,22 +47,9 @@ def test_consolidation_moves_only_artiest(tmp_path: Path) -> None:
 
 
 def test_consolidation_with_a_geometry_bank(tmp_path: Path) -> None:
-    src = _copied_checkpoint(tmp_path)
-    out = consolidate(
-        src,
-        tmp_path / "dst.pt",
-        steps=4,
-        epochs=1,
-        workers=0,
-        envs_per_worker=2,
-        seed=0,
-        bank=3,
-        bank_starts=2,
-        test_starts=0,
-    )
+    out, meta = _tiny_consolidation(tmp_path, bank=3, bank_starts=2)
     assert out["bank_samples"] == 6  # 3 objects x 2 starts
     assert "test_start_err_before_rad" not in out
-    meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
     assert meta["bank"] == 3 and meta["bank_starts"] == 2
 
 
@@ -96,7 +92,7 @@ def test_collection_can_act_on_the_true_alpha(tmp_path: Path) -> None:
     rollouts differ (the first step's observations agree, later ones do not)."""
     from planner.consolidate import collect
 
-    lp = LearnedPlanner.from_checkpoint(Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt")
+    lp = LearnedPlanner.from_checkpoint(ORACLE_STUDENT_CHECKPOINT)
     a = collect(lp.model, lp.cfg, steps=8, workers=0, envs_per_worker=2, seed=0)
     b = collect(lp.model, lp.cfg, steps=8, workers=0, envs_per_worker=2, seed=0, oracle_alpha=True)
     assert a.shape == b.shape == (16, lp.model.layout.dim)
@@ -126,21 +122,19 @@ def test_bank_objects_are_the_bank_geometry_and_open_in_an_environment(tmp_path:
 
 
 def test_consolidation_with_pulls_on_generated_objects(tmp_path: Path) -> None:
-    src = _copied_checkpoint(tmp_path)
-    out = consolidate(
-        src,
-        tmp_path / "dst.pt",
-        steps=4,
-        epochs=1,
-        workers=0,
-        envs_per_worker=2,
-        seed=0,
-        test_starts=0,
-        pull_bank=2,
-        pull_bank_steps=3,
-    )
+    out, meta = _tiny_consolidation(tmp_path, pull_bank=2, pull_bank_steps=3)
     assert out["samples"] == 2 * 4 + 2 * 3  # the training objects' steps, then the generated objects'
-    meta = torch.load(tmp_path / "dst.pt", weights_only=False)["extra"]["artiest_consolidation"]
     assert meta["pull_bank"] == 2 and meta["pull_bank_steps"] == 3
     assert math.isnan(out["val_opening_err_after_rad"])  # four steps open nothing: no held-out opening rows
     assert 0.0 <= out["val_err_after_rad"] <= torch.pi
+
+
+def test_fit_reports_the_error_on_held_out_opening_rows() -> None:
+    model = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT).model
+    sl = model.layout.slices()
+    obs = torch.zeros(40, model.layout.dim)
+    obs[:, sl["alpha_gt"]] = torch.tensor([0.0, 0.3, 0.0])
+    obs[:, sl["opening_mask"]] = 1.0  # every row is of an opening object
+    out = fit(model, obs, epochs=1, lr=1e-4, seed=0)
+    assert 0.0 <= out["val_opening_err_before_rad"] <= torch.pi
+    assert out["val_opening_err_after_rad"] == out["val_err_after_rad"]  # the same rows

@@ -9,9 +9,9 @@ import torch
 
 from openheart.errors import ConfigError
 from planner.graft_artiest import graft
-from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+from planner.policy import DEFAULT_CHECKPOINT, ORACLE_STUDENT_CHECKPOINT, LearnedPlanner
 
-ORACLE = Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt"
+ORACLE = ORACLE_STUDENT_CHECKPOINT
 
 
 def test_graft_takes_the_estimator_from_one_and_the_rest_from_the_other(tmp_path: Path) -> None:

@@ -11,7 +11,7 @@ import torch
 from openheart.evaluation import run_episode
 from openheart.rotations import quat_to_matrix
 from planner.articulated import procedural_objects
-from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner, OracleAlphaPlanner
+from planner.policy import DEFAULT_CHECKPOINT, ORACLE_STUDENT_CHECKPOINT, LearnedPlanner, OracleAlphaPlanner
 
 
 def test_only_the_alpha_slice_of_the_actor_input_is_replaced() -> None:
@@ -100,7 +100,7 @@ def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path)
 
 def test_the_committed_oracle_student_acts_with_the_true_alpha(tmp_path: Path) -> None:
     """``planner/checkpoints/oracle_alpha/`` (docs/planner.md, "Stage 23") loads and runs."""
-    ckpt = Path(DEFAULT_CHECKPOINT).parent / "oracle_alpha" / "student.pt"
+    ckpt = ORACLE_STUDENT_CHECKPOINT
     obj = procedural_objects("test", tmp_path)[0]
     res = run_episode(obj, OracleAlphaPlanner.from_checkpoint(ckpt), "ideal", seed=0, episode_s=0.2)
     assert not res.fell

@@ -8,12 +8,12 @@ from pathlib import Path
 import pytest
 import torch
 
-from planner.policy import DEFAULT_CHECKPOINT
-from planner.probe_pulls import ORACLE_STUDENT, main, pulls, read
+from planner.policy import DEFAULT_CHECKPOINT, ORACLE_STUDENT_CHECKPOINT
+from planner.probe_pulls import main, pulls, read
 
 
 def test_read_reports_each_estimate_on_the_same_rows() -> None:
-    obs = pulls(ORACLE_STUDENT, "test", steps=3, seed=0, workers=0, envs_per_worker=2)
+    obs = pulls(ORACLE_STUDENT_CHECKPOINT, "test", steps=3, seed=0, workers=0, envs_per_worker=2)
     assert obs.shape[0] == 6
     a, b = read(DEFAULT_CHECKPOINT, obs), read(DEFAULT_CHECKPOINT, obs)
     same = [k for k in a if a[k] == b[k] or (isinstance(a[k], float) and math.isnan(a[k]) and math.isnan(b[k]))]
@@ -24,15 +24,15 @@ def test_read_reports_each_estimate_on_the_same_rows() -> None:
 
 
 def test_pulls_are_reproducible() -> None:
-    a = pulls(ORACLE_STUDENT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
-    b = pulls(ORACLE_STUDENT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
+    a = pulls(ORACLE_STUDENT_CHECKPOINT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
+    b = pulls(ORACLE_STUDENT_CHECKPOINT, "test", steps=3, seed=1, workers=0, envs_per_worker=2)
     assert torch.equal(a, b)
 
 
 def test_read_tells_estimators_apart(tmp_path: Path) -> None:
     """A checkpoint whose proprioceptive head is zeroed reads a different alpha_prop error, the
     same alpha_ext error."""
-    obs = pulls(ORACLE_STUDENT, "test", steps=2, seed=0, workers=0, envs_per_worker=2)
+    obs = pulls(ORACLE_STUDENT_CHECKPOINT, "test", steps=2, seed=0, workers=0, envs_per_worker=2)
     d = torch.load(DEFAULT_CHECKPOINT, weights_only=False)
     state = d["ppo"]["model"] if "ppo" in d else d["model"]
     for k in [k for k in state if k.startswith("artiest.prop.")]:
