@@ -8,6 +8,14 @@ candidate checkpoint's ArtIEst then reads the same observations. For each it rep
 direction error of ``alpha_ext``, ``alpha_prop`` and ``alpha_mix`` while the object is opening
 and while it is closed, and the belief gate's mean ``gamma`` in both.
 
+With ``--tracking`` it also splits ``alpha_mix``'s error while opening by how far the part is
+open, and reads it beside two references built from privileged facts: ``alpha_mix`` held at the
+last closed step and carried through the opening by the handle's own displacement
+(:func:`track_rotation`), which is what following the turning part from the closed-object
+estimate would give, and the same from the true closed alpha (the reference's own error, from
+the robot's turning and the SAFE handle centre). It also gives the share of closed rows whose
+error passes 1 rad and 2 rad (a wrong kind of joint is about pi/2 off; a wrong hinge side, pi).
+
 ``python -m planner.probe_pulls planner/checkpoints/planner.pt --split test --json``
 """
 
@@ -24,6 +32,12 @@ import torch
 
 from planner.networks import direction_error_rad
 from planner.policy import ORACLE_STUDENT_CHECKPOINT
+
+#: Bands [lo, hi) of the open fraction in the ``--tracking`` readout (0.03: the opening mask's
+#: threshold; 0.33: the success threshold).
+OPEN_BANDS = ((0.03, 0.15), (0.15, 0.33), (0.33, 1.01))
+#: An estimate shorter than this [m] is read as revolute (a prismatic joint's alpha is a unit vector).
+REVOLUTE_RADIUS_MAX_M = 0.7
 
 
 def pulls(
@@ -65,6 +79,73 @@ def read(checkpoint: Path, obs: torch.Tensor) -> dict[str, Any]:
     return out
 
 
+def track_rotation(
+    alpha: torch.Tensor, handle_disp: torch.Tensor, opening: torch.Tensor, num_envs: int
+) -> torch.Tensor:
+    """``alpha`` (N, 3) held at each env's last closed row and carried through the opening.
+
+    A revolute part turns about its axis, so the point ``closed handle centre + alpha`` stays
+    put while the handle moves by ``handle_disp``; a held estimate shorter than
+    :data:`REVOLUTE_RADIUS_MAX_M` becomes ``alpha_0 - handle_disp``. A longer (prismatic) one is
+    kept. Rows are step-major over ``num_envs`` envs, as :func:`pulls` gives them; all vectors
+    are in the base frame of each row (the robot's turning during the opening is not undone).
+    """
+    n = len(alpha)
+    if n % num_envs:
+        raise ValueError(f"{n} rows are not whole steps of {num_envs} envs")
+    a, keep = alpha.reshape(n // num_envs, num_envs, 3), opening.reshape(n // num_envs, num_envs)
+    held = a.clone()
+    for t in range(1, len(a)):
+        held[t] = torch.where(keep[t, :, None], held[t - 1], a[t])
+    held = held.reshape(n, 3)
+    revolute = held.norm(dim=-1, keepdim=True) < REVOLUTE_RADIUS_MAX_M
+    return torch.where(revolute, held - handle_disp, held)
+
+
+def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, Any]:
+    """``alpha_mix``'s error [rad] while opening by open-fraction band, beside the references of
+    :func:`track_rotation` (from ``alpha_mix`` and from the true alpha), and the share of closed
+    rows past 1 and 2 rad."""
+    from planner.policy import LearnedPlanner
+
+    model = LearnedPlanner.from_checkpoint(checkpoint).model
+    with torch.no_grad():
+        _, _, art, g = model.features(obs)
+    gt, priv = g["raw_alpha_gt"], g["raw_privileged"]
+    opening = g["raw_opening_mask"][:, 0] > 0.5
+    # privileged: alpha (3), live handle centre - EE (3), open fraction, both fingers on the handle, ...
+    disp = priv[:, 3:6] - g["raw_ee_to_handle"]  # live handle centre - closed handle centre
+    open_frac, held = priv[:, 6], priv[:, 7] > 0.5
+    revolute = (gt.norm(dim=-1) - 1.0).abs() > 1e-3
+    estimates = {
+        "mix": art.alpha_mix,
+        "mix_tracked": track_rotation(art.alpha_mix, disp, opening, num_envs),
+        "truth_tracked": track_rotation(gt, disp, opening, num_envs),
+    }
+
+    def mean(e: torch.Tensor, rows: torch.Tensor) -> float:
+        return float(e[rows].mean()) if rows.any() else float("nan")
+
+    out: dict[str, Any] = {"checkpoint": str(checkpoint)}
+    for name, est in estimates.items():
+        e = direction_error_rad(est, gt)
+        row: dict[str, Any] = {
+            "opening": mean(e, opening),
+            "opening_revolute": mean(e, opening & revolute),
+            "opening_prismatic": mean(e, opening & ~revolute),
+            "opening_held": mean(e, opening & held),
+            "opening_released": mean(e, opening & ~held),
+        }
+        for lo, hi in OPEN_BANDS:
+            row[f"open_{lo:.2f}_{min(hi, 1.0):.2f}"] = mean(e, opening & (open_frac >= lo) & (open_frac < hi))
+        out[f"{name}_err_rad"] = row
+    closed_err = direction_error_rad(art.alpha_mix, gt)[~opening]
+    out["closed_share_over_1rad"] = float((closed_err > 1.0).float().mean()) if len(closed_err) else float("nan")
+    out["closed_share_over_2rad"] = float((closed_err > 2.0).float().mean()) if len(closed_err) else float("nan")
+    out["opening_rows_by_band"] = [int((opening & (open_frac >= lo) & (open_frac < hi)).sum()) for lo, hi in OPEN_BANDS]
+    return out
+
+
 def main(argv: list[str] | None = None) -> int:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("checkpoints", type=Path, nargs="+", help="checkpoints whose ArtIEst to read")
@@ -78,6 +159,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--steps", type=int, default=750, help="steps per env (750: one 15 s episode)")
     p.add_argument("--seed", type=int, default=7)
     p.add_argument("--workers", type=int, default=2)
+    p.add_argument(
+        "--tracking",
+        action="store_true",
+        help="also read alpha_mix by open fraction beside references that follow the turning part",
+    )
     p.add_argument("--json", action="store_true", help="print one JSON object")
     a = p.parse_args(argv)
     if a.steps < 1:
@@ -86,15 +172,18 @@ def main(argv: list[str] | None = None) -> int:
         if not c.is_file():
             p.error(f"checkpoint not found: {c}")
     t0 = time.time()
-    obs = pulls(a.collector, a.split, a.steps, a.seed, a.workers)
+    envs_per_worker = 24
+    obs = pulls(a.collector, a.split, a.steps, a.seed, a.workers, envs_per_worker)
     out = {
         "collector": str(a.collector),
         "split": a.split,
         "steps_per_env": a.steps,
         "seed": a.seed,
         "read": [read(c, obs) for c in a.checkpoints],
-        "wall_s": time.time() - t0,
     }
+    if a.tracking:
+        out["tracking"] = [tracking(c, obs, max(a.workers, 1) * envs_per_worker) for c in a.checkpoints]
+    out["wall_s"] = time.time() - t0
     if a.json:
         print(json.dumps(out))
     else:
@@ -104,6 +193,12 @@ def main(argv: list[str] | None = None) -> int:
                 f"{r['prop_err_rad_opening']:.3f} / {r['mix_err_rad_opening']:.3f} rad, gamma "
                 f"{r['gamma_opening']:.2f}; closed mix {r['mix_err_rad_closed']:.3f} rad, gamma {r['gamma_closed']:.2f}"
             )
+        for r in out.get("tracking", []):
+            bands = ", ".join(f"{k[5:]}: {v:.3f}" for k, v in r["mix_err_rad"].items() if k.startswith("open_"))
+            tracked = ", ".join(
+                f"{k[5:]}: {v:.3f}" for k, v in r["mix_tracked_err_rad"].items() if k.startswith("open_")
+            )
+            print(f"{r['checkpoint']}: alpha_mix by open fraction {bands}; carried by the handle {tracked}")
     return 0
 
 
