@@ -7,7 +7,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import torch
@@ -17,6 +17,7 @@ from openheart.errors import CheckpointError
 from openheart.rotations import axis_angle_matrix, quat_to_matrix
 from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
+from planner.hinge_anchor import HingeAnchor
 from planner.networks import PlannerModel
 from planner.observations import ObsLayout, action_to_command
 
@@ -196,6 +197,30 @@ class LearnedPlanner:
                 cmd.stamp_s,
             )
         return cmd
+
+
+class HingeAnchoredPlanner(LearnedPlanner):
+    """The learned planner whose actor sees :class:`planner.hinge_anchor.HingeAnchor`'s alpha
+    in place of ``alpha_mix``: ArtIEst's estimate carried round the hinge by the EE while the
+    grasp holds and the part opens. It reads only what the planner observes (deployable), and
+    reports that alpha as ``last_alpha_mix``, so the eval's ``artiest_err_*`` measure it."""
+
+    def __init__(self, *args: Any, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.anchor = HingeAnchor(1)
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        super().reset(state, perception, seed)
+        self.anchor.reset()
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        obs = self.observation(state, perception)
+        with torch.no_grad():
+            _, _, art, g = self.model.features(torch.from_numpy(obs)[None])
+            alpha = self.anchor(g, art.alpha_mix)[0].numpy().astype(float)
+        action = self.decide(obs, alpha=alpha)
+        self.last_alpha_mix = alpha
+        return self.send(action, state)
 
 
 class OracleAlphaPlanner(LearnedPlanner):

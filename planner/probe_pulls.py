@@ -30,14 +30,13 @@ from typing import Any
 
 import torch
 
+from planner.hinge_anchor import REVOLUTE_RADIUS_MAX_M, HingeAnchor
 from planner.networks import direction_error_rad
 from planner.policy import ORACLE_STUDENT_CHECKPOINT
 
 #: Bands [lo, hi) of the open fraction in the ``--tracking`` readout (0.03: the opening mask's
 #: threshold; 0.33: the success threshold).
 OPEN_BANDS = ((0.03, 0.15), (0.15, 0.33), (0.33, 1.01))
-#: An estimate shorter than this [m] is read as revolute (a prismatic joint's alpha is a unit vector).
-REVOLUTE_RADIUS_MAX_M = 0.7
 
 
 def pulls(
@@ -102,10 +101,28 @@ def track_rotation(
     return torch.where(revolute, held - handle_disp, held)
 
 
+def anchored(groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs: int) -> torch.Tensor:
+    """:class:`planner.hinge_anchor.HingeAnchor`'s alpha on step-major rows of ``num_envs`` envs
+    (an env's episode starts where its history is one repeated frame, as after a reset)."""
+    from planner.observations import HISTORY_LEN
+
+    n = len(alpha_mix)
+    hist = groups["raw_history"].reshape(n, HISTORY_LEN, -1)
+    starts = (hist - hist[:, :1]).abs().amax(dim=(1, 2)) < 1e-7
+    keys = ("raw_proprio", "raw_heading", "raw_ee_to_handle", "raw_safe_panel")
+    anchor, out = HingeAnchor(num_envs), []
+    for i in range(0, n, num_envs):
+        rows = slice(i, i + num_envs)
+        anchor.reset(starts[rows])
+        out.append(anchor({k: groups[k][rows] for k in keys}, alpha_mix[rows]))
+    return torch.cat(out)
+
+
 def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, Any]:
     """``alpha_mix``'s error [rad] while opening by open-fraction band, beside the references of
-    :func:`track_rotation` (from ``alpha_mix`` and from the true alpha), and the share of closed
-    rows past 1 and 2 rad."""
+    :func:`track_rotation` (from ``alpha_mix`` and from the true alpha) and the deployable
+    :class:`~planner.hinge_anchor.HingeAnchor` (``anchored``), over all rows as well; and the
+    share of closed rows past 1 and 2 rad."""
     from planner.policy import LearnedPlanner
 
     model = LearnedPlanner.from_checkpoint(checkpoint).model
@@ -121,6 +138,7 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
         "mix": art.alpha_mix,
         "mix_tracked": track_rotation(art.alpha_mix, disp, opening, num_envs),
         "truth_tracked": track_rotation(gt, disp, opening, num_envs),
+        "anchored": anchored(g, art.alpha_mix, num_envs),
     }
 
     def mean(e: torch.Tensor, rows: torch.Tensor) -> float:
@@ -130,6 +148,8 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
     for name, est in estimates.items():
         e = direction_error_rad(est, gt)
         row: dict[str, Any] = {
+            "all": float(e.mean()),
+            "closed": mean(e, ~opening),
             "opening": mean(e, opening),
             "opening_revolute": mean(e, opening & revolute),
             "opening_prismatic": mean(e, opening & ~revolute),

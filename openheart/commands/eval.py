@@ -67,6 +67,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.0,
         help="with --oracle-alpha: turn the true alpha by this angle, about an axis drawn per episode",
     )
+    p.add_argument(
+        "--hinge-anchor",
+        action="store_true",
+        help="the learned planner carries ArtIEst's alpha round the hinge while its grasp holds and the part "
+        "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -91,7 +97,13 @@ def _eval(args: argparse.Namespace) -> int:
     # One sample per step: intra-op threads only contend with MuJoCo (and with a second eval).
     torch.set_num_threads(1)
     from openheart.evaluation import EvalConfig, evaluate
-    from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner, OracleAlphaPlanner
+    from planner.policy import (
+        DEFAULT_CHECKPOINT,
+        QP_BASE_VEL_LIMIT,
+        HingeAnchoredPlanner,
+        LearnedPlanner,
+        OracleAlphaPlanner,
+    )
 
     if args.trunk_limits == "loose" and args.low_level != "ideal":
         raise SystemExit("--trunk-limits loose applies to --low-level ideal only")
@@ -118,8 +130,10 @@ def _eval(args: argparse.Namespace) -> int:
         tracker_set=tuple(args.tracker_set),
     )
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
-        if args.checkpoint is not None or args.stochastic or args.oracle_alpha:
-            raise SystemExit("--checkpoint, --stochastic and --oracle-alpha apply to --planner learned only")
+        if args.checkpoint is not None or args.stochastic or args.oracle_alpha or args.hinge_anchor:
+            raise SystemExit(
+                "--checkpoint, --stochastic, --oracle-alpha and --hinge-anchor apply to --planner learned only"
+            )
         from openheart.errors import ConfigError
         from planner.scripted import ScriptedPlanner
         from planner.teacher import FeedbackTeacher, TeacherConfig, with_overrides
@@ -151,11 +165,17 @@ def _eval(args: argparse.Namespace) -> int:
         envelope = not args.no_envelope and args.trunk_limits != "loose"
         if args.oracle_alpha_error_deg and not args.oracle_alpha:
             raise SystemExit("--oracle-alpha-error-deg needs --oracle-alpha")
-        kind = OracleAlphaPlanner if args.oracle_alpha else LearnedPlanner
+        if args.hinge_anchor and args.oracle_alpha:
+            raise SystemExit("--hinge-anchor and --oracle-alpha each replace the actor's alpha; choose one")
+        kind = (
+            OracleAlphaPlanner if args.oracle_alpha else HingeAnchoredPlanner if args.hinge_anchor else LearnedPlanner
+        )
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
         make = partial(_with_alpha_error, load, math.radians(args.oracle_alpha_error_deg))
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
+        if args.hinge_anchor:
+            out["hinge_anchor"] = True
         if args.oracle_alpha:
             out["oracle_alpha"] = True
             out["oracle_alpha_error_deg"] = args.oracle_alpha_error_deg

@@ -93,7 +93,12 @@ def test_tracking_readout_on_closed_pulls() -> None:
     obs = pulls(ORACLE_STUDENT_CHECKPOINT, "test", steps=3, seed=0, workers=0, envs_per_worker=2)
     r = tracking(DEFAULT_CHECKPOINT, obs, num_envs=2)
     assert r["opening_rows_by_band"] == [0, 0, 0]  # the objects start closed
-    assert all(math.isnan(v) for v in r["mix_err_rad"].values())
+    for name in ("mix", "mix_tracked", "truth_tracked", "anchored"):
+        e = r[f"{name}_err_rad"]
+        assert all(math.isnan(v) for k, v in e.items() if k.startswith("open")), name
+        assert 0.0 <= e["closed"] == e["all"] <= math.pi
+    # nothing opens, so the gripper has pulled nothing out: the anchored alpha is alpha_mix
+    assert r["anchored_err_rad"]["all"] == r["mix_err_rad"]["all"]
     assert 0.0 <= r["closed_share_over_2rad"] <= r["closed_share_over_1rad"] <= 1.0
 
 

@@ -1,0 +1,102 @@
+"""Carry ArtIEst's estimate round the hinge while the gripper holds a handle that moves outward.
+
+``probe_pulls --tracking`` shows that ``alpha_mix`` does not follow a turning part: on the
+training objects' pulls its error grows from 0.16 rad just after the part starts to open to
+0.76 rad once it is a third open, while the closed-object estimate carried by the handle's own
+displacement stays at 0.18 rad. :class:`HingeAnchor` does that carrying from what the planner
+observes, without simulator facts:
+
+* when the gripper closes on something (its command is "close" and the fingers stop apart, at
+  more than :data:`HOLD_FINGER_MIN_M`) and the current estimate is revolute (shorter than
+  :data:`REVOLUTE_RADIUS_MAX_M`; a prismatic joint's alpha is a unit
+  vector), it anchors the hinge point ``EE + alpha`` relative to the closed handle centre, in the
+  odometry's yaw frame;
+* while the grasp holds and the EE has moved more than :data:`OUTWARD_MIN_M` out of the closed
+  panel's plane since that grasp (the part opens), alpha is ``hinge - EE``; otherwise it is
+  ``alpha_mix``.
+
+The EE stands in for the handle, so a grasp that slides along the handle shifts the anchor. It
+is an option of the learned planner (``openheart eval --hinge-anchor``), not part of the paper's
+ArtIEst. Every tensor here holds a batch of envs, so the same code runs in the planner (one env)
+and on a probe's rows.
+"""
+
+from __future__ import annotations
+
+import torch
+
+from planner.observations import PROPRIO_GROUPS
+
+#: An estimate shorter than this [m] is read as revolute (a prismatic joint's alpha is a unit vector).
+REVOLUTE_RADIUS_MAX_M = 0.7
+
+#: Index of the gripper command of the previous action in the proprioception (> 0: close).
+GRIP_COMMAND = PROPRIO_GROUPS["prev_action"].start + 9
+#: Index of the finger distance in the proprioception.
+FINGER = PROPRIO_GROUPS["finger"].start
+#: The fingers have closed on something when they stop farther apart than this [m].
+HOLD_FINGER_MIN_M = 0.02
+#: The part is taken to open once the EE has moved this far [m] out of the closed panel's plane
+#: since the grasp.
+OUTWARD_MIN_M = 0.02
+
+
+def _yaw_rotation(heading: torch.Tensor) -> torch.Tensor:
+    """(n, 3, 3) rotations about z from the observation's heading (sin yaw, cos yaw)."""
+    s, c = heading[:, 0], heading[:, 1]
+    z, o = torch.zeros_like(s), torch.ones_like(s)
+    return torch.stack([c, -s, z, s, c, z, z, z, o], -1).reshape(-1, 3, 3)
+
+
+def panel_normal(panel_points: torch.Tensor) -> torch.Tensor:
+    """(n, 3) unit normals of the closed panels, toward the robot, from their SAFE points
+    (n, k, 3) in the base frame: the axis along which the points spread least."""
+    centre = panel_points.mean(1, keepdim=True)
+    c = panel_points - centre
+    _, vec = torch.linalg.eigh(c.transpose(1, 2) @ c)
+    n = vec[..., 0]
+    return n * torch.where((n * -centre[:, 0]).sum(-1, keepdim=True) >= 0.0, 1.0, -1.0)
+
+
+class HingeAnchor:
+    """The estimate of :mod:`planner.hinge_anchor` for ``num_envs`` envs stepped together."""
+
+    def __init__(self, num_envs: int) -> None:
+        self.num_envs = num_envs
+        self.reset()
+
+    def reset(self, envs: torch.Tensor | None = None) -> None:
+        """Forget the anchor of ``envs`` (a bool mask; default all), as at an episode start."""
+        if envs is None:
+            envs = torch.ones(self.num_envs, dtype=torch.bool)
+        if not hasattr(self, "anchored"):
+            self.anchored = torch.zeros(self.num_envs, dtype=torch.bool)
+            self.holding = torch.zeros(self.num_envs, dtype=torch.bool)
+            #: Hinge point minus closed handle centre, and EE minus closed handle centre at the grasp (yaw frame).
+            self.hinge_w = torch.zeros(self.num_envs, 3)
+            self.grasp_w = torch.zeros(self.num_envs, 3)
+        self.anchored[envs] = False
+        self.holding[envs] = False
+
+    def __call__(self, groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor) -> torch.Tensor:
+        """This step's alpha (n, 3, base frame) from the raw observation groups
+        (:meth:`planner.networks.PlannerModel.groups`) and ArtIEst's ``alpha_mix``."""
+        pro = groups["raw_proprio"]
+        holding = (pro[:, GRIP_COMMAND] > 0.0) & (pro[:, FINGER] > HOLD_FINGER_MIN_M)
+        rot = _yaw_rotation(groups["raw_heading"])
+        ee_b = -groups["raw_ee_to_handle"]  # EE minus the closed handle centre
+        ee_w = (rot @ ee_b[..., None])[..., 0]
+        n = panel_normal(groups["raw_safe_panel"].reshape(len(pro), -1, 3))
+        n_w = (rot @ n[..., None])[..., 0]
+        carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
+        moved_out = ((ee_w - self.grasp_w) * n_w).sum(-1) > OUTWARD_MIN_M
+        current = torch.where((self.anchored & moved_out)[:, None], carried, alpha_mix)
+        grab = holding & ~self.holding & (current.norm(dim=-1) < REVOLUTE_RADIUS_MAX_M)
+        self.hinge_w = torch.where(grab[:, None], (rot @ (current + ee_b)[..., None])[..., 0], self.hinge_w)
+        self.grasp_w = torch.where(grab[:, None], ee_w, self.grasp_w)
+        self.anchored = self.anchored | grab
+        self.holding = holding
+        moved_out = ((ee_w - self.grasp_w) * n_w).sum(-1) > OUTWARD_MIN_M
+        use = self.anchored & holding & moved_out
+        carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
+        return torch.where(use[:, None], carried, alpha_mix)

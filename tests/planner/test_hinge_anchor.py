@@ -1,0 +1,111 @@
+"""HingeAnchor (``openheart eval --hinge-anchor``): ArtIEst's alpha carried round the hinge."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from openheart.evaluation import run_episode
+from planner.articulated import procedural_objects
+from planner.hinge_anchor import FINGER, GRIP_COMMAND, HingeAnchor, panel_normal
+from planner.observations import PROPRIO_DIM
+from planner.policy import DEFAULT_CHECKPOINT, HingeAnchoredPlanner
+
+YAW = 0.4  # the robot's heading: base-frame vectors are world vectors turned by -YAW
+HINGE, P0 = torch.tensor([1.0, 0.3, 0.8]), torch.tensor([1.0, -0.1, 0.8])  # world; panel in x = 1, robot at x < 1
+
+
+def _rz(a: float) -> torch.Tensor:
+    c, s = math.cos(a), math.sin(a)
+    return torch.tensor([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _groups(ee_w: torch.Tensor, close: bool, finger_m: float) -> dict[str, torch.Tensor]:
+    """One env's raw groups: the EE at ``ee_w`` (world), the closed handle centre at P0."""
+    to_base = _rz(-YAW)
+    gen = torch.Generator().manual_seed(0)
+    panel_w = torch.tensor([1.0, -0.15, 0.5]) + torch.rand(20, 3, generator=gen) * torch.tensor([0.02, 0.5, 0.6])
+    pro = torch.zeros(1, PROPRIO_DIM)
+    pro[0, GRIP_COMMAND], pro[0, FINGER] = (1.0 if close else -1.0), finger_m
+    return {
+        "raw_proprio": pro,
+        "raw_heading": torch.tensor([[math.sin(YAW), math.cos(YAW)]]),
+        "raw_ee_to_handle": (to_base @ (P0 - ee_w))[None],
+        "raw_safe_panel": (panel_w @ to_base.T).reshape(1, -1),
+    }
+
+
+def _handle(theta: float) -> torch.Tensor:
+    """The handle after the door turned by ``theta`` toward the robot (about z through HINGE)."""
+    return HINGE + _rz(-theta) @ (P0 - HINGE)
+
+
+def test_the_panel_normal_points_at_the_robot() -> None:
+    g = _groups(P0, False, 0.089)
+    n = panel_normal(g["raw_safe_panel"].reshape(1, -1, 3))[0]
+    assert torch.allclose(_rz(YAW) @ n, torch.tensor([-1.0, 0.0, 0.0]), atol=1e-2)  # 20 random points
+
+
+def test_a_held_door_is_followed_and_anything_else_is_passed_through() -> None:
+    to_base = _rz(-YAW)
+    closed = (to_base @ (HINGE - P0))[None]  # what a closed-object estimate gives
+    anchor = HingeAnchor(1)
+    steps = [  # (theta, gripper close, finger distance, carried?)
+        (0.0, False, 0.089, False),  # reaching
+        (0.0, True, 0.03, False),  # closed on the handle: anchored, not yet opening
+        (0.03, True, 0.03, False),  # 1.2 cm out of the panel: below OUTWARD_MIN_M
+        (0.3, True, 0.03, True),
+        (0.6, True, 0.03, True),
+        (1.0, True, 0.03, True),
+        (1.0, False, 0.089, False),  # let go
+    ]
+    for theta, close, finger, carried in steps:
+        ee = _handle(theta)
+        out = anchor(_groups(ee, close, finger), closed)[0]
+        truth = to_base @ (HINGE - ee)
+        if carried:
+            torch.testing.assert_close(out, truth, atol=1e-5, rtol=0.0)
+        else:
+            assert torch.equal(out, closed[0])
+    # Fingers closed on nothing, or a prismatic estimate (a unit vector): never anchored.
+    for finger, alpha in ((0.01, closed), (0.03, torch.tensor([[0.0, 0.0, -1.0]]))):
+        anchor.reset()
+        for theta in (0.0, 0.5):
+            assert torch.equal(anchor(_groups(_handle(theta), True, finger), alpha), alpha)
+
+
+def test_reset_forgets_the_anchor_of_the_envs_named() -> None:
+    anchor = HingeAnchor(1)
+    closed = (_rz(-YAW) @ (HINGE - P0))[None]
+    anchor(_groups(P0, True, 0.03), closed)
+    assert bool(anchor.anchored[0])
+    anchor.reset(torch.tensor([True]))
+    assert not bool(anchor.anchored[0])
+
+
+def test_the_planner_reports_the_alpha_its_actor_sees(tmp_path: Path) -> None:
+    obj = procedural_objects("test", tmp_path)[0]
+    planner = HingeAnchoredPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    seen: list[tuple[np.ndarray, np.ndarray]] = []
+    send = planner.send
+
+    def spy(action, state):  # type: ignore[no-untyped-def]
+        seen.append((planner.last_actor_in[planner.model.alpha_in_actor].copy(), planner.last_alpha_mix.copy()))
+        return send(action, state)
+
+    planner.send = spy  # type: ignore[method-assign]
+    run_episode(obj, planner, "ideal", seed=0, episode_s=0.1)
+    assert len(seen) == 5
+    for fed, reported in seen:
+        np.testing.assert_allclose(fed, reported, atol=1e-6)
+
+
+def test_the_eval_cli_refuses_the_anchor_with_the_oracle() -> None:
+    from openheart.cli import main
+
+    with pytest.raises(SystemExit, match="choose one"):
+        main(["eval", "--hinge-anchor", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
