@@ -74,7 +74,7 @@ from openheart.overrides import apply_overrides
 from planner.config import save_config
 from planner.networks import with_history_taps
 from planner.observations import PROPRIO_GROUPS, action_to_command, command_to_action
-from planner.policy import LearnedPlanner, OracleAlphaPlanner
+from planner.policy import HingeAnchoredPlanner, LearnedPlanner, OracleAlphaPlanner
 from planner.scripted import ScriptedPlanner
 from planner.teacher import FeedbackTeacher, Privileged, TeacherConfig, with_overrides
 
@@ -280,6 +280,8 @@ class Collection:
         oracle_alpha: the student's actor sees the true alpha (:class:`OracleAlphaPlanner`).
         oracle_alpha_noise_rad: ... turned by a steady error drawn per episode, half-normal of
             this scale (``OracleAlphaPlanner.alpha_error_scale_rad``).
+        hinge_anchor: the student's actor sees ArtIEst's alpha carried round the hinge
+            (:class:`HingeAnchoredPlanner`), and its samples record that alpha.
     """
 
     teacher: str = "scripted"
@@ -290,6 +292,7 @@ class Collection:
     tracker_set: tuple[str, ...] = ()
     oracle_alpha: bool = False
     oracle_alpha_noise_rad: float = 0.0
+    hinge_anchor: bool = False
 
 
 _w: dict[str, Any] = {}
@@ -297,7 +300,8 @@ _w: dict[str, Any] = {}
 
 def _init(checkpoint: str, beta: float, split: str, c: Collection) -> None:
     torch.set_num_threads(1)
-    student = (OracleAlphaPlanner if c.oracle_alpha else LearnedPlanner).from_checkpoint(checkpoint)
+    kind = OracleAlphaPlanner if c.oracle_alpha else HingeAnchoredPlanner if c.hinge_anchor else LearnedPlanner
+    student = kind.from_checkpoint(checkpoint)
     if isinstance(student, OracleAlphaPlanner):
         student.alpha_error_scale_rad = c.oracle_alpha_noise_rad
     planner = DaggerPlanner(student, beta, c.teacher, c.teacher_set)
@@ -510,6 +514,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "tracker_set": [],
     "oracle_alpha": False,
     "oracle_alpha_noise_deg": 0.0,
+    "hinge_anchor": False,
 }
 
 
@@ -580,6 +585,7 @@ def run(
     tracker_set: tuple[str, ...] = (),
     oracle_alpha: bool = False,
     oracle_alpha_noise_deg: float = 0.0,
+    hinge_anchor: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -611,7 +617,13 @@ def run(
     --oracle-alpha``. What it opens estimates what a perfect ArtIEst would give this recipe.
     ``oracle_alpha_noise_deg`` > 0 turns that alpha by a steady error drawn per episode
     (half-normal of this scale): a student fitted to use alpha as far as an estimate of
-    ArtIEst's accuracy deserves, which can then run on ArtIEst's ``alpha_mix``."""
+    ArtIEst's accuracy deserves, which can then run on ArtIEst's ``alpha_mix``.
+
+    ``hinge_anchor``: the student's actor sees ArtIEst's alpha carried round the hinge while its
+    grasp holds (:class:`planner.policy.HingeAnchoredPlanner`), in its samples as well; evaluate
+    such a student with ``openheart eval --hinge-anchor``."""
+    if hinge_anchor and oracle_alpha:
+        raise ConfigError("--hinge-anchor and --oracle-alpha each replace the student's alpha; choose one")
     if oracle_alpha_noise_deg < 0 or (oracle_alpha_noise_deg and not oracle_alpha):
         raise ConfigError("--oracle-alpha-noise-deg must be >= 0 and needs --oracle-alpha")
     _check_fresh_count(fresh_objects)  # before any work
@@ -645,6 +657,7 @@ def run(
         "tracker_set": list(tracker_set),
         "oracle_alpha": oracle_alpha,
         "oracle_alpha_noise_deg": oracle_alpha_noise_deg,
+        "hinge_anchor": hinge_anchor,
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -678,6 +691,7 @@ def run(
         tracker_set=tracker_set,
         oracle_alpha=oracle_alpha,
         oracle_alpha_noise_rad=float(np.deg2rad(oracle_alpha_noise_deg)),
+        hinge_anchor=hinge_anchor,
     )
     for k, rnd in enumerate(rounds):
         if k < len(report["rounds"]):
@@ -867,6 +881,12 @@ def main(argv: list[str] | None = None) -> None:
         help="with --oracle-alpha: turn that alpha by a steady error drawn per episode, half-normal of this "
         "scale [deg] (mean 0.8 x scale), so the student learns to use alpha without trusting it fully",
     )
+    p.add_argument(
+        "--hinge-anchor",
+        action="store_true",
+        help="the student's actor sees ArtIEst's alpha carried round the hinge while its grasp holds "
+        "(planner.hinge_anchor; evaluate it with openheart eval --hinge-anchor)",
+    )
     a = p.parse_args(argv)
     run(
         a.init,
@@ -896,6 +916,7 @@ def main(argv: list[str] | None = None) -> None:
         tuple(a.tracker_set),
         a.oracle_alpha,
         a.oracle_alpha_noise_deg,
+        a.hinge_anchor,
     )
 
 

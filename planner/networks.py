@@ -20,6 +20,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 import torch
@@ -383,13 +384,16 @@ class PlannerModel(nn.Module):
         obs: torch.Tensor,
         deterministic: bool = False,
         generator: torch.Generator | None = None,
-        alpha: torch.Tensor | None = None,
+        alpha: torch.Tensor | Callable[[ArtiestOut, dict[str, torch.Tensor]], torch.Tensor] | None = None,
     ) -> tuple[torch.Tensor, ArtiestOut, torch.Tensor]:
         """(action, ArtIEst outputs, the actor's input). A sampled action draws from ``generator``
         when one is given (reproducible evaluation), else from torch's global generator. ``alpha``
-        (batch, 3), a diagnostic: the actor sees it in place of ``alpha_mix`` (the ArtIEst outputs
-        returned are still ArtIEst's)."""
-        actor_in, _, art, _ = self.features(obs)
+        (batch, 3), or a function of the ArtIEst outputs and the observation groups that gives
+        it: the actor sees it in place of ``alpha_mix`` (the ArtIEst outputs returned are still
+        ArtIEst's)."""
+        actor_in, _, art, g = self.features(obs)
+        if callable(alpha):
+            alpha = alpha(art, g)
         if alpha is not None:
             actor_in = actor_in.clone()
             actor_in[..., self.alpha_in_actor] = alpha.to(actor_in.dtype)

@@ -6,6 +6,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -18,8 +19,12 @@ from openheart.rotations import axis_angle_matrix, quat_to_matrix
 from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
 from planner.hinge_anchor import HingeAnchor
-from planner.networks import PlannerModel
+from planner.networks import ArtiestOut, PlannerModel
 from planner.observations import ObsLayout, action_to_command
+
+#: What :meth:`LearnedPlanner.decide` may take in place of an alpha: a function of the ArtIEst
+#: outputs and the observation groups that gives it.
+AlphaFn = Callable[[ArtiestOut, dict[str, torch.Tensor]], torch.Tensor]
 
 if TYPE_CHECKING:
     from planner.teacher import Privileged
@@ -152,16 +157,17 @@ class LearnedPlanner:
         training mean (float32)."""
         return np.where(self._frozen, self._frozen_value, obs).astype(np.float32)
 
-    def decide(self, obs: np.ndarray, alpha: np.ndarray | None = None) -> np.ndarray:
+    def decide(self, obs: np.ndarray, alpha: np.ndarray | AlphaFn | None = None) -> np.ndarray:
         """The policy's action (10,) for ``obs``; updates the ArtIEst readouts and
-        ``last_actor_in`` (the actor's input for it). ``alpha`` (3,): a diagnostic, the actor
-        sees it in place of ``alpha_mix`` (:class:`OracleAlphaPlanner`)."""
+        ``last_actor_in`` (the actor's input for it). ``alpha`` (3,), or a function of the
+        ArtIEst outputs and the observation groups giving it (batch, 3): the actor sees it in
+        place of ``alpha_mix`` (:class:`OracleAlphaPlanner`, :class:`HingeAnchoredPlanner`)."""
         with torch.no_grad():
             action, art, actor_in = self.model.act(
                 torch.from_numpy(obs)[None],
                 deterministic=self.deterministic,
                 generator=self._generator,
-                alpha=None if alpha is None else torch.as_tensor(alpha, dtype=torch.float32)[None],
+                alpha=alpha if alpha is None or callable(alpha) else torch.as_tensor(alpha, dtype=torch.float32)[None],
             )
         self.last_actor_in = actor_in[0].numpy()
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
@@ -203,24 +209,30 @@ class HingeAnchoredPlanner(LearnedPlanner):
     """The learned planner whose actor sees :class:`planner.hinge_anchor.HingeAnchor`'s alpha
     in place of ``alpha_mix``: ArtIEst's estimate carried round the hinge by the EE while the
     grasp holds and the part opens. It reads only what the planner observes (deployable), and
-    reports that alpha as ``last_alpha_mix``, so the eval's ``artiest_err_*`` measure it."""
+    reports that alpha as ``last_alpha_mix``, so the eval's ``artiest_err_*`` measure it.
+
+    Attributes:
+        last_alpha_artiest: (3,) ArtIEst's own ``alpha_mix`` of the latest step.
+    """
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.anchor = HingeAnchor(1)
+        self.last_alpha_artiest = np.zeros(3)
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
         self.anchor.reset()
 
-    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
-        obs = self.observation(state, perception)
-        with torch.no_grad():
-            _, _, art, g = self.model.features(torch.from_numpy(obs)[None])
-            alpha = self.anchor(g, art.alpha_mix)[0].numpy().astype(float)
-        action = self.decide(obs, alpha=alpha)
-        self.last_alpha_mix = alpha
-        return self.send(action, state)
+    def decide(self, obs: np.ndarray, alpha: np.ndarray | AlphaFn | None = None) -> np.ndarray:
+        """As :meth:`LearnedPlanner.decide`, with the anchored alpha unless ``alpha`` is given;
+        call it once per step (the anchor follows the grasp from step to step)."""
+        if alpha is not None:
+            return super().decide(obs, alpha)
+        action = super().decide(obs, alpha=lambda art, g: self.anchor(g, art.alpha_mix))
+        self.last_alpha_artiest = self.last_alpha_mix
+        self.last_alpha_mix = self.last_actor_in[self.model.alpha_in_actor].astype(float)
+        return action
 
 
 class OracleAlphaPlanner(LearnedPlanner):

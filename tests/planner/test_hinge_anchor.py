@@ -109,3 +109,26 @@ def test_the_eval_cli_refuses_the_anchor_with_the_oracle() -> None:
 
     with pytest.raises(SystemExit, match="choose one"):
         main(["eval", "--hinge-anchor", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
+
+
+def test_a_dagger_student_with_the_anchor_records_the_carried_alpha(tmp_path: Path) -> None:
+    """``planner.imitation --hinge-anchor``: while the teacher pulls a door open, the student's
+    samples hold the anchored alpha, which leaves ArtIEst's own once the part moves."""
+    from planner.articulated import REVOLUTE
+    from planner.imitation import DaggerPlanner
+
+    obj = next(o for o in procedural_objects("train", tmp_path) if o.joint_type == REVOLUTE)
+    p = DaggerPlanner(HingeAnchoredPlanner.from_checkpoint(DEFAULT_CHECKPOINT), beta=1.0, teacher="feedback")
+    own: list[np.ndarray] = []
+    send = p.student.send
+
+    def spy(action, state):  # type: ignore[no-untyped-def]
+        own.append(p.student.last_alpha_artiest.copy())
+        return send(action, state)
+
+    p.student.send = spy  # type: ignore[method-assign]
+    res = run_episode(obj, p, "ideal", seed=0, episode_s=8.0)
+    x = np.stack(p.inputs)[:, p.student.model.alpha_in_actor]
+    moved = np.linalg.norm(x - np.stack(own), axis=1) > 1e-6
+    assert res.open_fraction > 0.1, "the teacher should open the door"
+    assert moved.any() and not moved[:50].any()  # carried only once the grasp holds and the door opens
