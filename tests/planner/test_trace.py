@@ -98,14 +98,24 @@ def test_trot_threshold_is_the_gaits() -> None:
 
 
 def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
-    """On ``qp`` the traced actor is the one ``openheart eval`` runs: the committed report's
-    episode 0 on this object opens the same fraction."""
+    """On ``qp`` the traced actor is the one ``openheart eval`` runs: the same seed as the
+    committed report's episode 0 on this object, and the same opening as that episode run here
+    as the eval runs it. (The committed figures themselves reproduce episode by episode on the
+    CPU they were made on; on another, the legged robot's episodes can part ways, since its
+    floating-point sums need not round alike.)"""
     import json
+
+    from openheart.evaluation import episode_seed, run_episode
+    from planner.articulated import list_objects
+    from planner.policy import QP_BASE_VEL_LIMIT, LearnedPlanner
 
     report = json.loads((CKPT.parent / "eval_qp_test.json").read_text())
     row = next(r for r in report["per_episode"] if r["object"] == "test_12_drawer_bar" and r["episode"] == 0)
+    k, obj = next((i, o) for i, o in enumerate(list_objects("test")) if o.name == "test_12_drawer_bar")
+    seed = episode_seed(report["config"]["seed"], k, 0)
+    evald = run_episode(obj, LearnedPlanner.from_checkpoint(CKPT, base_vel_limit=QP_BASE_VEL_LIMIT), "qp", seed)
     (t,) = trace(CKPT, ["test_12_drawer_bar"], episodes=1, split="test", low_level="qp")
-    assert t.seed == row["seed"] and t.open_fraction == pytest.approx(row["open_fraction"], abs=2e-3)
+    assert t.seed == seed == row["seed"] and t.open_fraction == pytest.approx(evald.open_fraction, abs=2e-3)
     assert t.trot_by_mode is not None and set(t.trot_by_mode) == set(t.modes)
     assert t.trot_by_mode["walk"] > 0.5  # the approach walks
     with pytest.raises(ConfigError, match="--low-level 'pd'"):
