@@ -63,18 +63,18 @@ class HingeAnchor:
 
     def __init__(self, num_envs: int) -> None:
         self.num_envs = num_envs
-        self.reset()
+        #: Whether each env holds an anchor, and whether its gripper held something last step.
+        self.anchored = torch.zeros(num_envs, dtype=torch.bool)
+        self.holding = torch.zeros(num_envs, dtype=torch.bool)
+        #: Hinge point minus the closed handle centre, and EE minus the closed handle centre at
+        #: the grasp that set it (the odometry's yaw frame).
+        self.hinge_w = torch.zeros(num_envs, 3)
+        self.grasp_w = torch.zeros(num_envs, 3)
 
     def reset(self, envs: torch.Tensor | None = None) -> None:
         """Forget the anchor of ``envs`` (a bool mask; default all), as at an episode start."""
         if envs is None:
             envs = torch.ones(self.num_envs, dtype=torch.bool)
-        if not hasattr(self, "anchored"):
-            self.anchored = torch.zeros(self.num_envs, dtype=torch.bool)
-            self.holding = torch.zeros(self.num_envs, dtype=torch.bool)
-            #: Hinge point minus closed handle centre, and EE minus closed handle centre at the grasp (yaw frame).
-            self.hinge_w = torch.zeros(self.num_envs, 3)
-            self.grasp_w = torch.zeros(self.num_envs, 3)
         self.anchored[envs] = False
         self.holding[envs] = False
 
