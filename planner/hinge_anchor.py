@@ -66,10 +66,11 @@ class HingeAnchor:
         #: Whether each env holds an anchor, and whether its gripper held something last step.
         self.anchored = torch.zeros(num_envs, dtype=torch.bool)
         self.holding = torch.zeros(num_envs, dtype=torch.bool)
-        #: Hinge point minus the closed handle centre, and EE minus the closed handle centre at
-        #: the grasp that set it (the odometry's yaw frame).
+        #: Hinge point minus the closed handle centre, EE minus the closed handle centre at the
+        #: grasp that set it, and the closed panel's normal (the odometry's yaw frame).
         self.hinge_w = torch.zeros(num_envs, 3)
         self.grasp_w = torch.zeros(num_envs, 3)
+        self.normal_w = torch.zeros(num_envs, 3)
 
     def reset(self, envs: torch.Tensor | None = None) -> None:
         """Forget the anchor of ``envs`` (a bool mask; default all), as at an episode start."""
@@ -86,17 +87,27 @@ class HingeAnchor:
         rot = _yaw_rotation(groups["raw_heading"])
         ee_b = -groups["raw_ee_to_handle"]  # EE minus the closed handle centre
         ee_w = (rot @ ee_b[..., None])[..., 0]
-        n = panel_normal(groups["raw_safe_panel"].reshape(len(pro), -1, 3))
-        n_w = (rot @ n[..., None])[..., 0]
-        carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
-        moved_out = ((ee_w - self.grasp_w) * n_w).sum(-1) > OUTWARD_MIN_M
-        current = torch.where((self.anchored & moved_out)[:, None], carried, alpha_mix)
-        grab = holding & ~self.holding & (current.norm(dim=-1) < REVOLUTE_RADIUS_MAX_M)
-        self.hinge_w = torch.where(grab[:, None], (rot @ (current + ee_b)[..., None])[..., 0], self.hinge_w)
-        self.grasp_w = torch.where(grab[:, None], ee_w, self.grasp_w)
-        self.anchored = self.anchored | grab
+        new_grasp = holding & ~self.holding
         self.holding = holding
-        moved_out = ((ee_w - self.grasp_w) * n_w).sum(-1) > OUTWARD_MIN_M
-        use = self.anchored & holding & moved_out
+        if new_grasp.any():
+            # The normal of an anchor is the one taken at its grasp: the panel's SAFE points are
+            # fixed in the world, so it holds for the episode (and the eigen-solve runs only here).
+            carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
+            current = torch.where((self.anchored & self._moved_out(ee_w))[:, None], carried, alpha_mix)
+            grab = new_grasp & (current.norm(dim=-1) < REVOLUTE_RADIUS_MAX_M)
+            if grab.any():
+                n = panel_normal(groups["raw_safe_panel"][grab].reshape(int(grab.sum()), -1, 3))
+                self.normal_w[grab] = (rot[grab] @ n[..., None])[..., 0]
+                self.hinge_w[grab] = (rot[grab] @ (current[grab] + ee_b[grab])[..., None])[..., 0]
+                self.grasp_w[grab] = ee_w[grab]
+                self.anchored |= grab
+        use = self.anchored & holding & self._moved_out(ee_w)
+        if not use.any():
+            return alpha_mix
         carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
         return torch.where(use[:, None], carried, alpha_mix)
+
+    def _moved_out(self, ee_w: torch.Tensor) -> torch.Tensor:
+        """(n,) whether the EE has moved more than :data:`OUTWARD_MIN_M` out of the panel since
+        the grasp that set each env's anchor."""
+        return ((ee_w - self.grasp_w) * self.normal_w).sum(-1) > OUTWARD_MIN_M
