@@ -3,7 +3,7 @@
 ``probe_pulls --tracking`` shows that ``alpha_mix`` does not follow a turning part: on the
 training objects' pulls its error grows from 0.16 rad just after the part starts to open to
 0.76 rad once it is a third open, while the closed-object estimate carried by the handle's own
-displacement stays at 0.18 rad. :class:`HingeAnchor` does that carrying from what the planner
+displacement stays within 0.15-0.31 rad (docs/planner.md, "Stage 26"). :class:`HingeAnchor` does that carrying from what the planner
 observes, without simulator facts:
 
 * when the gripper closes on something (its command is "close" and the fingers stop apart, at
