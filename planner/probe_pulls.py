@@ -14,7 +14,8 @@ last closed step and carried through the opening by the handle's own displacemen
 (:func:`track_rotation`), which is what following the turning part from the closed-object
 estimate would give, and the same from the true closed alpha (the reference's own error, from
 the robot's turning and the SAFE handle centre). It also gives the share of closed rows whose
-error passes 1 rad and 2 rad (a wrong kind of joint is about pi/2 off; a wrong hinge side, pi).
+error passes 1 rad and 2 rad (a wrong kind of joint is about pi/2 off; a wrong hinge side, pi),
+and which way those past 1 rad truly open and are read to open (down, up or lateral).
 
 ``python -m planner.probe_pulls planner/checkpoints/planner.pt --split test --json``
 """
@@ -118,6 +119,13 @@ def anchored(groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs:
     return torch.cat(out)
 
 
+def direction_kind(alpha: torch.Tensor) -> list[str]:
+    """(N,) ``"down"``, ``"up"`` or ``"lateral"`` for each alpha (base frame): the way the part
+    opens (a prismatic joint's alpha points down, as a bottom-hinged flap's does)."""
+    vertical = alpha[:, 2] / alpha.norm(dim=-1).clamp(min=1e-9)
+    return ["down" if v < -0.7 else "up" if v > 0.7 else "lateral" for v in vertical.tolist()]
+
+
 def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, Any]:
     """``alpha_mix``'s error [rad] while opening by open-fraction band, beside the references of
     :func:`track_rotation` (from ``alpha_mix`` and from the true alpha) and the deployable
@@ -162,6 +170,13 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
     closed_err = direction_error_rad(art.alpha_mix, gt)[~opening]
     out["closed_share_over_1rad"] = float((closed_err > 1.0).float().mean()) if len(closed_err) else float("nan")
     out["closed_share_over_2rad"] = float((closed_err > 2.0).float().mean()) if len(closed_err) else float("nan")
+    wrong = closed_err > 1.0
+    pairs = zip(direction_kind(gt[~opening][wrong]), direction_kind(art.alpha_mix[~opening][wrong]), strict=True)
+    counts: dict[str, int] = {}
+    for true_kind, read_kind in pairs:
+        counts[f"{true_kind}->{read_kind}"] = counts.get(f"{true_kind}->{read_kind}", 0) + 1
+    # Closed rows more than 1 rad off, by (true kind -> estimated kind), as shares of all closed rows.
+    out["closed_over_1rad_by_kind"] = {k: v / max(len(closed_err), 1) for k, v in sorted(counts.items())}
     out["opening_rows_by_band"] = [int((opening & (open_frac >= lo) & (open_frac < hi)).sum()) for lo, hi in OPEN_BANDS]
     return out
 

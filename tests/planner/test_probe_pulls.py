@@ -10,7 +10,15 @@ import pytest
 import torch
 
 from planner.policy import DEFAULT_CHECKPOINT, ORACLE_STUDENT_CHECKPOINT
-from planner.probe_pulls import REVOLUTE_RADIUS_MAX_M, main, pulls, read, track_rotation, tracking
+from planner.probe_pulls import (
+    REVOLUTE_RADIUS_MAX_M,
+    direction_kind,
+    main,
+    pulls,
+    read,
+    track_rotation,
+    tracking,
+)
 
 
 def test_read_reports_each_estimate_on_the_same_rows() -> None:
@@ -100,6 +108,12 @@ def test_tracking_readout_on_closed_pulls() -> None:
     # nothing opens, so the gripper has pulled nothing out: the anchored alpha is alpha_mix
     assert r["anchored_err_rad"]["all"] == r["mix_err_rad"]["all"]
     assert 0.0 <= r["closed_share_over_2rad"] <= r["closed_share_over_1rad"] <= 1.0
+    assert sum(r["closed_over_1rad_by_kind"].values()) == pytest.approx(r["closed_share_over_1rad"])
+
+
+def test_direction_kinds() -> None:
+    alpha = torch.tensor([[0.0, 0.0, -1.0], [0.1, 0.0, 0.3], [0.2, -0.3, 0.05], [0.0, 0.0, 0.0]])
+    assert direction_kind(alpha) == ["down", "up", "lateral", "lateral"]
 
 
 def test_cli_tracking_json(capsys: pytest.CaptureFixture[str]) -> None:
