@@ -84,11 +84,13 @@ class HingeAnchor:
         (:meth:`planner.networks.PlannerModel.groups`) and ArtIEst's ``alpha_mix``."""
         pro = groups["raw_proprio"]
         holding = (pro[:, GRIP_COMMAND] > 0.0) & (pro[:, FINGER] > HOLD_FINGER_MIN_M)
+        new_grasp = holding & ~self.holding
+        self.holding = holding
+        if not (new_grasp | (self.anchored & holding)).any():
+            return alpha_mix  # nothing to anchor or carry this step (most steps of an episode)
         rot = _yaw_rotation(groups["raw_heading"])
         ee_b = -groups["raw_ee_to_handle"]  # EE minus the closed handle centre
         ee_w = (rot @ ee_b[..., None])[..., 0]
-        new_grasp = holding & ~self.holding
-        self.holding = holding
         if new_grasp.any():
             # The normal of an anchor is the one taken at its grasp: the panel's SAFE points are
             # fixed in the world, so it holds for the episode (and the eigen-solve runs only here).

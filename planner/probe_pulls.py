@@ -153,8 +153,8 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
         return float(e[rows].mean()) if rows.any() else float("nan")
 
     out: dict[str, Any] = {"checkpoint": str(checkpoint)}
-    for name, est in estimates.items():
-        e = direction_error_rad(est, gt)
+    errors = {name: direction_error_rad(est, gt) for name, est in estimates.items()}
+    for name, e in errors.items():
         row: dict[str, Any] = {
             "all": float(e.mean()),
             "closed": mean(e, ~opening),
@@ -167,7 +167,7 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
         for lo, hi in OPEN_BANDS:
             row[f"open_{lo:.2f}_{min(hi, 1.0):.2f}"] = mean(e, opening & (open_frac >= lo) & (open_frac < hi))
         out[f"{name}_err_rad"] = row
-    closed_err = direction_error_rad(art.alpha_mix, gt)[~opening]
+    closed_err = errors["mix"][~opening]
     out["closed_share_over_1rad"] = float((closed_err > 1.0).float().mean()) if len(closed_err) else float("nan")
     out["closed_share_over_2rad"] = float((closed_err > 2.0).float().mean()) if len(closed_err) else float("nan")
     wrong = closed_err > 1.0

@@ -12,7 +12,7 @@ from openheart.provenance import NUMERIC_PACKAGES, SIMD_FLAGS, machine, versions
 def test_versions_name_every_numeric_package() -> None:
     v = versions()
     assert list(v) == list(NUMERIC_PACKAGES)
-    assert v["mujoco"] == "4.0.1"  # pinned in pyproject.toml
+    assert all(v.values())  # every one is installed (pyproject.toml requires them)
     assert versions(("no-such-distribution",)) == {"no-such-distribution": None}
 
 

@@ -8,6 +8,7 @@ from pathlib import Path
 import pytest
 import torch
 
+from openheart.contracts import RobotState
 from planner.imitation import save_student
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
@@ -32,3 +33,22 @@ def make_students(tmp_path: Path) -> StudentFactory:
         return out
 
     return make
+
+
+#: ``on_send(planner, record)``: ``record(state)`` runs each time ``planner`` (a
+#: :class:`LearnedPlanner`) sends a command, before the command goes out.
+SendWatcher = Callable[[LearnedPlanner, Callable[[RobotState], None]], None]
+
+
+@pytest.fixture
+def on_send() -> SendWatcher:
+    def watch(planner: LearnedPlanner, record: Callable[[RobotState], None]) -> None:
+        send = planner.send
+
+        def spy(action, state):  # type: ignore[no-untyped-def]
+            record(state)
+            return send(action, state)
+
+        planner.send = spy  # type: ignore[method-assign]
+
+    return watch

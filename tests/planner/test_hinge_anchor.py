@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -87,17 +88,16 @@ def test_reset_forgets_the_anchor_of_the_envs_named() -> None:
     assert not bool(anchor.anchored[0])
 
 
-def test_the_planner_reports_the_alpha_its_actor_sees(tmp_path: Path) -> None:
+def test_the_planner_reports_the_alpha_its_actor_sees(tmp_path: Path, on_send: Callable[..., None]) -> None:
     obj = procedural_objects("test", tmp_path)[0]
     planner = HingeAnchoredPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
     seen: list[tuple[np.ndarray, np.ndarray]] = []
-    send = planner.send
-
-    def spy(action, state):  # type: ignore[no-untyped-def]
-        seen.append((planner.last_actor_in[planner.model.alpha_in_actor].copy(), planner.last_alpha_mix.copy()))
-        return send(action, state)
-
-    planner.send = spy  # type: ignore[method-assign]
+    on_send(
+        planner,
+        lambda _: seen.append(
+            (planner.last_actor_in[planner.model.alpha_in_actor].copy(), planner.last_alpha_mix.copy())
+        ),
+    )
     run_episode(obj, planner, "ideal", seed=0, episode_s=0.1)
     assert len(seen) == 5
     for fed, reported in seen:
@@ -111,7 +111,9 @@ def test_the_eval_cli_refuses_the_anchor_with_the_oracle() -> None:
         main(["eval", "--hinge-anchor", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
 
 
-def test_a_dagger_student_with_the_anchor_records_the_carried_alpha(tmp_path: Path) -> None:
+def test_a_dagger_student_with_the_anchor_records_the_carried_alpha(
+    tmp_path: Path, on_send: Callable[..., None]
+) -> None:
     """``planner.imitation --hinge-anchor``: while the teacher pulls a door open, the student's
     samples hold the anchored alpha, which leaves ArtIEst's own once the part moves."""
     from planner.articulated import REVOLUTE
@@ -120,13 +122,7 @@ def test_a_dagger_student_with_the_anchor_records_the_carried_alpha(tmp_path: Pa
     obj = next(o for o in procedural_objects("train", tmp_path) if o.joint_type == REVOLUTE)
     p = DaggerPlanner(HingeAnchoredPlanner.from_checkpoint(DEFAULT_CHECKPOINT), beta=1.0, teacher="feedback")
     own: list[np.ndarray] = []
-    send = p.student.send
-
-    def spy(action, state):  # type: ignore[no-untyped-def]
-        own.append(p.student.last_alpha_artiest.copy())
-        return send(action, state)
-
-    p.student.send = spy  # type: ignore[method-assign]
+    on_send(p.student, lambda _: own.append(p.student.last_alpha_artiest.copy()))
     res = run_episode(obj, p, "ideal", seed=0, episode_s=8.0)
     x = np.stack(p.inputs)[:, p.student.model.alpha_in_actor]
     moved = np.linalg.norm(x - np.stack(own), axis=1) > 1e-6

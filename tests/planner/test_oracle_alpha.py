@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -30,19 +31,17 @@ def test_only_the_alpha_slice_of_the_actor_input_is_replaced() -> None:
     assert not torch.allclose(a0, a1)
 
 
-def test_the_oracle_feeds_the_true_alpha_in_the_base_frame(tmp_path: Path) -> None:
+def test_the_oracle_feeds_the_true_alpha_in_the_base_frame(tmp_path: Path, on_send: Callable[..., None]) -> None:
     obj = procedural_objects("test", tmp_path)[0]
     planner = OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
     seen: list[tuple[np.ndarray, np.ndarray]] = []
-    send = planner.send
 
-    def spy(action, state):  # type: ignore[no-untyped-def]
+    def record(state):  # type: ignore[no-untyped-def]
         rot = quat_to_matrix(state.base_quat_xyzw)
         # the object stays closed in 0.1 s: the true alpha is its closed-pose one
         seen.append((planner.last_actor_in[planner.model.alpha_in_actor], rot.T @ obj.alpha_world))
-        return send(action, state)
 
-    planner.send = spy  # type: ignore[method-assign]
+    on_send(planner, record)
     run_episode(obj, planner, "ideal", seed=0, episode_s=0.1)
     assert len(seen) == 5
     for fed, truth in seen:
@@ -73,7 +72,7 @@ def test_the_eval_cli_refuses_the_oracle_for_fixed_planners() -> None:
         main(["eval", "--oracle-alpha-error-deg", "10", "--objects", "1", "--episodes", "1"])
 
 
-def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path) -> None:
+def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path, on_send: Callable[..., None]) -> None:
     """``planner.imitation --oracle-alpha``: the student that acts (beta 0), and the samples it
     leaves, see the true alpha (base frame) in the alpha slot."""
     from planner.imitation import DaggerPlanner
@@ -81,14 +80,8 @@ def test_a_dagger_student_with_the_oracle_records_the_true_alpha(tmp_path: Path)
     obj = procedural_objects("test", tmp_path)[0]
     p = DaggerPlanner(OracleAlphaPlanner.from_checkpoint(DEFAULT_CHECKPOINT), beta=0.0, teacher="feedback")
     truths: list[np.ndarray] = []
-    send = p.student.send
-
-    def spy(action, state):  # type: ignore[no-untyped-def]
-        # the object stays closed in 0.2 s: the true alpha is its closed-pose one
-        truths.append(quat_to_matrix(state.base_quat_xyzw).T @ obj.alpha_world)
-        return send(action, state)
-
-    p.student.send = spy  # type: ignore[method-assign]
+    # the object stays closed in 0.2 s: the true alpha is its closed-pose one
+    on_send(p.student, lambda state: truths.append(quat_to_matrix(state.base_quat_xyzw).T @ obj.alpha_world))
     run_episode(obj, p, "ideal", seed=0, episode_s=0.2)
     assert not p.expert_drives
     x = np.stack(p.inputs)
