@@ -153,15 +153,37 @@ def fit(
 
 def with_fresh_artiest(model: PlannerModel, cfg: Any, frame: str, seed: int) -> tuple[PlannerModel, Any]:
     """A copy of ``model`` (and ``cfg``) whose ArtIEst reads ``frame``, freshly initialised
-    (seeded); every other weight is ``model``'s."""
+    (seeded); every other weight is ``model``'s. From ``"base"`` to ``"base_place"`` the
+    ArtIEst is ``model``'s, widened (:func:`widened_artiest`), not fresh."""
     new_cfg = replace(cfg, model=replace(cfg.model, artiest_frame=frame))
     torch.manual_seed(seed)
     new = PlannerModel(new_cfg.model, model.layout)
     keep = {k: v for k, v in model.state_dict().items() if not k.startswith("artiest.")}
+    if (cfg.model.artiest_frame, frame) == ("base", "base_place"):
+        keep |= widened_artiest(model.state_dict(), new.state_dict())
     missing, unexpected = new.load_state_dict(keep, strict=False)
     if unexpected or any(not k.startswith("artiest.") for k in missing):
         raise RuntimeError(f"reframing ArtIEst: unexpected {unexpected}, missing {missing}")
     return new, new_cfg
+
+
+def widened_artiest(old: dict[str, torch.Tensor], new: dict[str, torch.Tensor]) -> dict[str, torch.Tensor]:
+    """ArtIEst's weights of ``old`` (frame ``"base"``) for ``new`` (``"base_place"``), whose
+    estimators read the same inputs followed by :func:`planner.networks.handle_place`: every
+    weight is copied, and the first layers' columns for the added inputs start at zero, so the
+    widened ArtIEst starts out giving exactly the old one's estimates."""
+    out = {}
+    for k, w in new.items():
+        if not k.startswith("artiest."):
+            continue
+        o = old[k]
+        if o.shape == w.shape:
+            out[k] = o.clone()
+        elif o.dim() == 2 and o.shape[0] == w.shape[0] and o.shape[1] < w.shape[1]:
+            out[k] = torch.cat([o, torch.zeros(o.shape[0], w.shape[1] - o.shape[1])], 1)
+        else:
+            raise RuntimeError(f"widening ArtIEst: {k} is {tuple(o.shape)}, the new one {tuple(w.shape)}")
+    return out
 
 
 def consolidate(

@@ -12,7 +12,8 @@
   with ``ModelConfig.artiest_frame = "panel"`` both estimators read the SAFE points relative to
   the panel's centre (and the proprioceptive one the EE-to-handle vector) instead of the base
   frame, and the exteroceptive one drops the EE pose: alpha does not depend on where the object
-  stands, and so neither does the estimate;
+  stands, and so neither does the estimate; with ``"base_place"`` both read the base-frame
+  inputs and also where the handle sits on the panel (:func:`handle_place`);
 * actor input: proprio, z, SAFE handle, alpha_mix, EE-to-handle vector, heading, and with
   ``ModelConfig.actor_history_lags`` the change of the proprioception over those lags;
 * critic input: the actor's plus the privileged group.
@@ -38,7 +39,9 @@ from planner.observations import (
 )
 
 ARTIEST_MODES = ("gated", "mono", "ext_only")
-ARTIEST_FRAMES = ("base", "panel")
+ARTIEST_FRAMES = ("base", "panel", "base_place")
+#: Size of :func:`handle_place`'s output, which the ``"base_place"`` frame adds to both estimators.
+HANDLE_PLACE_DIM = 4
 #: Length scale of ArtIEst's panel-frame inputs (SAFE points less the panel's centre, the
 #: EE-to-handle vector): they are read raw, in metres, divided by this.
 PANEL_FRAME_SCALE_M = 0.3
@@ -74,7 +77,8 @@ class ModelConfig:
     #: points, the exteroceptive estimator also the EE pose) or ``"panel"`` (the points less the
     #: panel's centre, so the estimate is the same wherever the object stands; the exteroceptive
     #: estimator sees no EE pose, the proprioceptive one also the EE-to-handle vector).
-    #: docs/planner.md, "Stage 24".
+    #: docs/planner.md, "Stage 24". ``"base_place"``: the base-frame inputs and also where the
+    #: handle sits on the panel (:func:`handle_place`; docs/planner.md, "Stage 27").
     artiest_frame: str = "base"
     actor_hidden: tuple[int, ...] = (256, 128, 64)
     #: Actor MLPs whose action means are averaged (:class:`MeanOfActors`); 1: a single actor.
@@ -197,6 +201,46 @@ class HistoryVAE(nn.Module):
         return recon + beta * kl, {"vae_recon": recon.detach(), "vae_kl": kl.detach()}
 
 
+def handle_place(safe_handle: torch.Tensor, safe_panel: torch.Tensor) -> torch.Tensor:
+    """Where the handle sits on the closed panel, from the raw SAFE points (..., 3k) of both in a
+    frame whose z is up (the base frame): ``(u, v, half width, half height)``, the last two in
+    metres / :data:`PANEL_FRAME_SCALE_M`.
+
+    ``u`` and ``v`` are the offset of the handle's centre from the panel's centre, across the
+    panel and up it, over the panel's half width and half height, so -1 and 1 are its edges.
+    Every panel here is a vertical front, so "up" is z and "across" is the panel points' widest
+    horizontal direction, signed as ``up x normal`` with the normal toward the frame's origin (the
+    robot): ``u > 0`` is the same side as the robot sees it, whichever way the panel faces.
+    Centres and extents are the mid-range and half-range of the points along each axis, which
+    for points sampled inside a cuboid are much closer to its own than their mean is. A hinge
+    lies on an edge and the handle usually sits near the opposite one; how far the handle is
+    from each edge does not depend on its orientation or its kind.
+    """
+    lead = safe_panel.shape[:-1]
+    panel = safe_panel.reshape(-1, safe_panel.shape[-1] // 3, 3)
+    handle = safe_handle.reshape(-1, safe_handle.shape[-1] // 3, 3)
+    xy = panel[..., :2] - panel[..., :2].mean(1, keepdim=True)
+    _, vec = torch.linalg.eigh(xy.transpose(1, 2) @ xy)
+    wide = vec[..., 1]  # (n, 2), the widest horizontal direction
+    normal = torch.stack([-wide[:, 1], wide[:, 0]], -1)
+    normal = normal * torch.where((normal * -panel[..., :2].mean(1)).sum(-1, keepdim=True) < 0.0, -1.0, 1.0)
+    across = torch.stack([-normal[:, 1], normal[:, 0]], -1)  # z x normal
+
+    def mid_half(points: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor, torch.Tensor]:
+        a = (points[..., :2] * across[:, None]).sum(-1)
+        z = points[..., 2]
+        a_lo, a_hi, z_lo, z_hi = a.amin(-1), a.amax(-1), z.amin(-1), z.amax(-1)
+        return (a_lo + a_hi) / 2, (a_hi - a_lo) / 2, (z_lo + z_hi) / 2, (z_hi - z_lo) / 2
+
+    pa, half_w, pz, half_h = mid_half(panel)
+    ha, _, hz, _ = mid_half(handle)
+    half_w, half_h = half_w.clamp(min=1e-3), half_h.clamp(min=1e-3)
+    out = torch.stack(
+        [(ha - pa) / half_w, (hz - pz) / half_h, half_w / PANEL_FRAME_SCALE_M, half_h / PANEL_FRAME_SCALE_M], -1
+    )
+    return out.reshape(*lead, HANDLE_PLACE_DIM)
+
+
 @dataclass
 class ArtiestOut:
     alpha_ext: torch.Tensor
@@ -214,8 +258,9 @@ class ArtIEst(nn.Module):
             raise ValueError(f"artiest_frame must be one of {ARTIEST_FRAMES}, got {cfg.artiest_frame!r}")
         self.mode = cfg.artiest_mode
         panel = cfg.artiest_frame == "panel"
-        ext_in = 2 * safe_dim + 5 + (0 if panel else 9)
-        prop_in = PROPRIO_DIM + cfg.latent_dim + 2 * safe_dim + (3 if panel else 0)
+        place = HANDLE_PLACE_DIM if cfg.artiest_frame == "base_place" else 0
+        ext_in = 2 * safe_dim + 5 + (0 if panel else 9) + place
+        prop_in = PROPRIO_DIM + cfg.latent_dim + 2 * safe_dim + (3 if panel else 0) + place
         if self.mode == "mono":
             self.ext = mlp(prop_in + 5, cfg.artiest_hidden, 3)
         else:
@@ -325,7 +370,11 @@ class PlannerModel(nn.Module):
             return ext_in, prop_in
         safe = torch.cat([g["safe_handle"], g["safe_panel"]], -1)
         ext_in = torch.cat([safe, g["orientation"], g["proprio"][..., EE_POSE_IN_PROPRIO]], -1)
-        return ext_in, torch.cat([g["proprio"], z, safe], -1)
+        prop_in = torch.cat([g["proprio"], z, safe], -1)
+        if self.cfg.artiest_frame == "base_place":
+            place = handle_place(g["raw_safe_handle"], g["raw_safe_panel"])
+            return torch.cat([ext_in, place], -1), torch.cat([prop_in, place], -1)
+        return ext_in, prop_in
 
     def features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, ArtiestOut, dict[str, torch.Tensor]]:
         """(actor input, critic input, ArtIEst outputs, groups)."""

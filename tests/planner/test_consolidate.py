@@ -87,6 +87,21 @@ def test_consolidation_into_the_panel_frame(tmp_path: Path) -> None:
         )
 
 
+def test_consolidation_into_the_place_frame_starts_from_the_source_artiest(tmp_path: Path) -> None:
+    """Into ``"base_place"`` the source's ArtIEst is widened, not replaced: before any fitting
+    (``epochs=0``) the result's estimates are the source's, and its config says so."""
+    src = _copied_checkpoint(tmp_path)
+    dst = tmp_path / "place" / "planner.pt"
+    consolidate(
+        src, dst, steps=4, epochs=0, workers=0, envs_per_worker=2, seed=0, test_starts=0, artiest_frame="base_place"
+    )
+    a, b = LearnedPlanner.from_checkpoint(src), LearnedPlanner.from_checkpoint(dst)
+    assert b.cfg.model.artiest_frame == "base_place"
+    obs = torch.randn(6, a.model.layout.dim)
+    with torch.no_grad():
+        torch.testing.assert_close(a.model.features(obs)[2].alpha_mix, b.model.features(obs)[2].alpha_mix)
+
+
 def test_collection_can_act_on_the_true_alpha(tmp_path: Path) -> None:
     """``--collect-oracle-alpha``: from the same seed, with the actor fed the true alpha, the
     rollouts differ (the first step's observations agree, later ones do not)."""
