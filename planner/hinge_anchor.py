@@ -39,6 +39,9 @@ HOLD_FINGER_MIN_M = 0.02
 #: The part is taken to open once the EE has moved this far [m] out of the closed panel's plane
 #: since the grasp.
 OUTWARD_MIN_M = 0.02
+#: ``"point"``: alpha is ``hinge - EE`` (stage 26); ``"line"``: the same less its part along the
+#: hinge axis, the perpendicular from the EE to the anchored axis.
+ANCHOR_MODES = ("point", "line")
 
 
 def _yaw_rotation(heading: torch.Tensor) -> torch.Tensor:
@@ -61,8 +64,11 @@ def panel_normal(panel_points: torch.Tensor) -> torch.Tensor:
 class HingeAnchor:
     """The estimate of :mod:`planner.hinge_anchor` for ``num_envs`` envs stepped together."""
 
-    def __init__(self, num_envs: int) -> None:
+    def __init__(self, num_envs: int, mode: str = "point") -> None:
+        if mode not in ANCHOR_MODES:
+            raise ValueError(f"unknown hinge anchor mode {mode!r}; choose one of {ANCHOR_MODES}")
         self.num_envs = num_envs
+        self.mode = mode
         #: Whether each env holds an anchor, and whether its gripper held something last step.
         self.anchored = torch.zeros(num_envs, dtype=torch.bool)
         self.holding = torch.zeros(num_envs, dtype=torch.bool)
@@ -71,6 +77,8 @@ class HingeAnchor:
         self.hinge_w = torch.zeros(num_envs, 3)
         self.grasp_w = torch.zeros(num_envs, 3)
         self.normal_w = torch.zeros(num_envs, 3)
+        #: The hinge axis's direction at the grasp, ``alpha x normal`` (mode ``"line"``).
+        self.axis_w = torch.zeros(num_envs, 3)
 
     def reset(self, envs: torch.Tensor | None = None) -> None:
         """Forget the anchor of ``envs`` (a bool mask; default all), as at an episode start."""
@@ -94,20 +102,31 @@ class HingeAnchor:
         if new_grasp.any():
             # The normal of an anchor is the one taken at its grasp: the panel's SAFE points are
             # fixed in the world, so it holds for the episode (and the eigen-solve runs only here).
-            carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
+            carried = self._carried(rot, ee_w)
             current = torch.where((self.anchored & self._moved_out(ee_w))[:, None], carried, alpha_mix)
             grab = new_grasp & (current.norm(dim=-1) < REVOLUTE_RADIUS_MAX_M)
             if grab.any():
                 n = panel_normal(groups["raw_safe_panel"][grab].reshape(int(grab.sum()), -1, 3))
                 self.normal_w[grab] = (rot[grab] @ n[..., None])[..., 0]
-                self.hinge_w[grab] = (rot[grab] @ (current[grab] + ee_b[grab])[..., None])[..., 0]
+                alpha_w = (rot[grab] @ current[grab][..., None])[..., 0]
+                self.hinge_w[grab] = alpha_w + ee_w[grab]
+                axis = torch.linalg.cross(alpha_w, self.normal_w[grab])
+                self.axis_w[grab] = axis / axis.norm(dim=-1, keepdim=True).clamp(min=1e-9)
                 self.grasp_w[grab] = ee_w[grab]
                 self.anchored |= grab
         use = self.anchored & holding & self._moved_out(ee_w)
         if not use.any():
             return alpha_mix
-        carried = (rot.transpose(1, 2) @ self.hinge_w[..., None])[..., 0] - ee_b
+        carried = self._carried(rot, ee_w)
         return torch.where(use[:, None], carried, alpha_mix)
+
+    def _carried(self, rot: torch.Tensor, ee_w: torch.Tensor) -> torch.Tensor:
+        """(n, 3) the anchored hinge minus the EE, in the base frame; in mode ``"line"`` its part
+        along the hinge axis is dropped, so the fingers sliding along the axis move nothing."""
+        d = self.hinge_w - ee_w
+        if self.mode == "line":
+            d = d - (d * self.axis_w).sum(-1, keepdim=True) * self.axis_w
+        return (rot.transpose(1, 2) @ d[..., None])[..., 0]
 
     def _moved_out(self, ee_w: torch.Tensor) -> torch.Tensor:
         """(n,) whether the EE has moved more than :data:`OUTWARD_MIN_M` out of the panel since

@@ -21,6 +21,7 @@ from planner.features import FeatureBuilder
 from planner.hinge_anchor import HingeAnchor
 from planner.networks import ArtiestOut, PlannerModel
 from planner.observations import ObsLayout, action_to_command
+from planner.pull_assist import PullAssist
 
 #: What :meth:`LearnedPlanner.decide` may take in place of an alpha: a function of the ArtIEst
 #: outputs and the observation groups that gives it.
@@ -114,6 +115,9 @@ class LearnedPlanner:
         self.last_actor_in = np.zeros(model.actor_dim, dtype=np.float32)
         #: Draws of a stochastic planner, reseeded by every :meth:`reset`.
         self._generator = torch.Generator().manual_seed(0)
+        #: A filter on the sent EE command while a grasp pulls (:mod:`planner.pull_assist`);
+        #: ``None``: the actor's command as it is.
+        self.pull_assist: PullAssist | None = None
 
     @classmethod
     def from_checkpoint(
@@ -142,6 +146,8 @@ class LearnedPlanner:
         self._seq = 0
         if self.envelope is not None:
             self.envelope.reset()
+        if self.pull_assist is not None:
+            self.pull_assist.reset(perception)
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.observation(state, perception)
@@ -202,6 +208,8 @@ class LearnedPlanner:
                 cmd.seq,
                 cmd.stamp_s,
             )
+        if self.pull_assist is not None:
+            cmd = self.pull_assist(cmd, state)
         return cmd
 
 

@@ -102,16 +102,19 @@ def track_rotation(
     return torch.where(revolute, held - handle_disp, held)
 
 
-def anchored(groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs: int) -> torch.Tensor:
-    """:class:`planner.hinge_anchor.HingeAnchor`'s alpha on step-major rows of ``num_envs`` envs
-    (an env's episode starts where its history is one repeated frame, as after a reset)."""
+def anchored(
+    groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs: int, mode: str = "point"
+) -> torch.Tensor:
+    """:class:`planner.hinge_anchor.HingeAnchor`'s alpha (its ``mode``) on step-major rows of
+    ``num_envs`` envs (an env's episode starts where its history is one repeated frame, as after
+    a reset)."""
     from planner.observations import HISTORY_LEN
 
     n = len(alpha_mix)
     hist = groups["raw_history"].reshape(n, HISTORY_LEN, -1)
     starts = (hist - hist[:, :1]).abs().amax(dim=(1, 2)) < 1e-7
     keys = ("raw_proprio", "raw_heading", "raw_ee_to_handle", "raw_safe_panel")
-    anchor, out = HingeAnchor(num_envs), []
+    anchor, out = HingeAnchor(num_envs, mode), []
     for i in range(0, n, num_envs):
         rows = slice(i, i + num_envs)
         anchor.reset(starts[rows])
@@ -147,6 +150,7 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
         "mix_tracked": track_rotation(art.alpha_mix, disp, opening, num_envs),
         "truth_tracked": track_rotation(gt, disp, opening, num_envs),
         "anchored": anchored(g, art.alpha_mix, num_envs),
+        "anchored_line": anchored(g, art.alpha_mix, num_envs, "line"),
     }
 
     def mean(e: torch.Tensor, rows: torch.Tensor) -> float:

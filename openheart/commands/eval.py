@@ -73,6 +73,14 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the learned planner carries ArtIEst's alpha round the hinge while its grasp holds and the part "
         "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
     )
+    p.add_argument(
+        "--pull-assist",
+        nargs="*",
+        default=None,
+        metavar="FIELD=VALUE",
+        help="the learned planner lengthens its EE lead while a grasp pulls and turns it toward the way the "
+        "handle moves (planner.pull_assist; deployable); optional PullAssistConfig overrides, e.g. follow_weight=0",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -130,9 +138,16 @@ def _eval(args: argparse.Namespace) -> int:
         tracker_set=tuple(args.tracker_set),
     )
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
-        if args.checkpoint is not None or args.stochastic or args.oracle_alpha or args.hinge_anchor:
+        if (
+            args.checkpoint is not None
+            or args.stochastic
+            or args.oracle_alpha
+            or args.hinge_anchor
+            or args.pull_assist is not None
+        ):
             raise SystemExit(
-                "--checkpoint, --stochastic, --oracle-alpha and --hinge-anchor apply to --planner learned only"
+                "--checkpoint, --stochastic, --oracle-alpha, --hinge-anchor and --pull-assist apply to "
+                "--planner learned only"
             )
         from openheart.errors import ConfigError
         from planner.scripted import ScriptedPlanner
@@ -170,12 +185,26 @@ def _eval(args: argparse.Namespace) -> int:
         kind = (
             OracleAlphaPlanner if args.oracle_alpha else HingeAnchoredPlanner if args.hinge_anchor else LearnedPlanner
         )
+        assist = None
+        if args.pull_assist is not None:
+            from openheart.errors import ConfigError
+            from openheart.overrides import apply_overrides
+            from planner.pull_assist import PullAssistConfig
+
+            try:
+                assist = apply_overrides(PullAssistConfig(), args.pull_assist, "pull assist")
+            except ConfigError as e:
+                raise SystemExit(str(e)) from e
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
-        make = partial(_with_alpha_error, load, math.radians(args.oracle_alpha_error_deg))
+        make = partial(_with_alpha_error, load, math.radians(args.oracle_alpha_error_deg), assist)
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
         if args.hinge_anchor:
             out["hinge_anchor"] = True
+        if assist is not None:
+            from dataclasses import asdict
+
+            out["pull_assist"] = asdict(assist)
         if args.oracle_alpha:
             out["oracle_alpha"] = True
             out["oracle_alpha_error_deg"] = args.oracle_alpha_error_deg
@@ -192,12 +221,17 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def _with_alpha_error(load: Callable[[], Any], error_rad: float) -> Any:
-    """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle (module level, so
-    the eval's worker processes can unpickle it)."""
+def _with_alpha_error(load: Callable[[], Any], error_rad: float, assist: Any = None) -> Any:
+    """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle, and a
+    :class:`planner.pull_assist.PullAssist` of config ``assist`` where one is given (module
+    level, so the eval's worker processes can unpickle it)."""
     planner = load()
     if error_rad:
         planner.alpha_error_rad = error_rad
+    if assist is not None:
+        from planner.pull_assist import PullAssist
+
+        planner.pull_assist = PullAssist(assist)
     return planner
 
 

@@ -128,3 +128,23 @@ def test_a_dagger_student_with_the_anchor_records_the_carried_alpha(
     moved = np.linalg.norm(x - np.stack(own), axis=1) > 1e-6
     assert res.open_fraction > 0.1, "the teacher should open the door"
     assert moved.any() and not moved[:50].any()  # carried only once the grasp holds and the door opens
+
+
+def test_the_line_mode_ignores_fingers_sliding_along_the_hinge_axis() -> None:
+    """The door turns about z through HINGE; the EE slides 5 cm up the (vertical) bar as it does.
+    The point anchor's alpha tilts by the slide; the line anchor's stays the perpendicular to
+    the axis, the true one."""
+    to_base = _rz(-YAW)
+    closed = (to_base @ (HINGE - P0))[None]
+    point, line = HingeAnchor(1), HingeAnchor(1, mode="line")
+    for a in (point, line):
+        a(_groups(P0, True, 0.03), closed)
+    slide = torch.tensor([0.0, 0.0, 0.05])
+    ee = _handle(0.5) + slide
+    truth = to_base @ (HINGE + slide - ee)  # the perpendicular from the EE to the axis
+    # (the axis is alpha x the normal of 20 random panel points, so it is off by a few mrad)
+    torch.testing.assert_close(line(_groups(ee, True, 0.03), closed)[0], truth, atol=2e-3, rtol=0.0)
+    tilted = point(_groups(ee, True, 0.03), closed)[0]
+    assert float(torch.nn.functional.cosine_similarity(tilted, truth, dim=0)) < 0.995
+    with pytest.raises(ValueError, match="mode"):
+        HingeAnchor(1, mode="plane")

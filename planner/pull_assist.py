@@ -1,0 +1,130 @@
+"""Follow the part while a grasp pulls it: a deployable filter on the learned planner's EE command.
+
+``planner.trace`` on the test objects the committed student fails shows pulls that hold the
+handle for seconds and stop short: the EE target the student commands leads the measured EE by
+a few millimetres (the feedback teacher it imitates leads by ``pull_lead_m``, 6 cm), and points
+up to 60-70 degrees off the way the part opens. A fitted actor averages the teacher's pull
+directions over what its inputs cannot tell apart, and an average of unit vectors is shorter
+than each: a short lead is a weak pull, which the part's spring and friction hold.
+
+:class:`PullAssist` changes the EE position command only while the gripper holds something and
+the student pulls outward (as :mod:`planner.hinge_anchor` tells a grasp: the command is "close"
+and the fingers have stopped more than :attr:`PullAssistConfig.hold_finger_min_m` apart):
+
+* the lead (EE target less the measured EE) is lengthened to at least
+  :attr:`PullAssistConfig.lead_min_m`;
+* once the EE has moved :attr:`PullAssistConfig.motion_min_m` within the last
+  :attr:`PullAssistConfig.window_steps` steps, the lead's direction is turned toward that
+  motion by :attr:`PullAssistConfig.follow_weight`: a held handle moves the way the part lets
+  it, so the pull follows the part round its hinge (equilibrium-point pulling, as in Jain and
+  Kemp's door opening) without knowing the kind of joint.
+
+It reads only what the planner observes (the robot's state and the closed object's cuboids),
+so it is deployable; it is an option (``openheart eval --pull-assist``), not part of the paper's
+method, and the planner's observation still records the student's own action.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from dataclasses import dataclass
+
+import numpy as np
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.errors import ConfigError
+from openheart.rotations import quat_to_matrix, rot_z, yaw_of_quat
+from planner.kinematics import arm_kinematics
+from planner.observations import ARM_Q_IN_JOINTS
+from planner.scripted import handle_frame
+from robots import spec
+
+
+@dataclass(frozen=True)
+class PullAssistConfig:
+    """Attributes:
+    lead_min_m: the shortest lead [m] of a held outward pull (the teacher's is 0.06).
+    hold_finger_min_m: the fingers hold something when they stop farther apart than this [m].
+    settle_mps: ... and close no faster than this [m/s].
+    outward_min: the student's lead must point this far out of the closed panel (cosine with
+        its normal) to count as a pull.
+    window_steps: steps over which the EE's recent motion is taken.
+    motion_min_m: the EE must have moved this far [m] over the window for its motion to steer.
+    follow_weight: weight of the motion's direction against the student's (0: lengthen only).
+    """
+
+    lead_min_m: float = 0.05
+    hold_finger_min_m: float = 0.02
+    settle_mps: float = 0.02
+    outward_min: float = 0.2
+    window_steps: int = 10
+    motion_min_m: float = 0.005
+    follow_weight: float = 0.5
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.lead_min_m <= 0.15:
+            raise ConfigError(f"pull assist lead_min_m {self.lead_min_m}: in (0, 0.15] m")
+        if not 0.0 <= self.follow_weight <= 1.0:
+            raise ConfigError(f"pull assist follow_weight {self.follow_weight}: in [0, 1]")
+        if self.window_steps < 1:
+            raise ConfigError(f"pull assist window_steps {self.window_steps}: >= 1")
+
+
+class PullAssist:
+    """:mod:`planner.pull_assist`'s filter for one robot; :meth:`reset` at every episode start.
+
+    Attributes:
+        active_steps: steps of the episode whose command it changed.
+    """
+
+    control_dt_s = 0.02
+
+    def __init__(self, config: PullAssistConfig | None = None) -> None:
+        self.config = config or PullAssistConfig()
+        self.kin = arm_kinematics()
+        self._normal: np.ndarray | None = None
+        self._recent: deque[np.ndarray] = deque(maxlen=self.config.window_steps + 1)
+        self._prev_close = False
+        self._prev_finger: float | None = None
+        self.active_steps = 0
+
+    def reset(self, perception: ObjectPerception) -> None:
+        has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
+        self._normal = handle_frame(perception).normal if has_object else None
+        self._recent.clear()
+        self._prev_close, self._prev_finger = False, None
+        self.active_steps = 0
+
+    def ee_world(self, state: RobotState) -> np.ndarray:
+        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
+
+    def __call__(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE position changed where a held outward pull is under way."""
+        cfg = self.config
+        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        speed = 0.0 if self._prev_finger is None else abs(finger - self._prev_finger) / self.control_dt_s
+        holding = self._prev_close and cmd.gripper_close and finger > cfg.hold_finger_min_m and speed < cfg.settle_mps
+        self._prev_close, self._prev_finger = bool(cmd.gripper_close), finger
+        if not holding or self._normal is None:
+            self._recent.clear()
+            return cmd
+        ee = self.ee_world(state)
+        self._recent.append(ee)
+        base = np.asarray(state.base_pos_world, dtype=float)
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
+        length = float(np.linalg.norm(lead))
+        if length < 1e-6 or float(lead @ self._normal) < cfg.outward_min * length:
+            return cmd  # not pulling out of the panel: closing on the handle, or pushing it shut
+        u = lead / length
+        motion = ee - self._recent[0]
+        moved = float(np.linalg.norm(motion))
+        if moved >= cfg.motion_min_m and cfg.follow_weight > 0.0:
+            m = motion / moved
+            if float(m @ self._normal) > 0.0:  # the handle comes out, as an opening part's does
+                u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
+                u = u / max(float(np.linalg.norm(u)), 1e-9)
+        goal = ee + max(length, cfg.lead_min_m) * u
+        self.active_steps += 1
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)

@@ -1,0 +1,137 @@
+"""PullAssist (``openheart eval --pull-assist``): a held pull's EE lead lengthened and turned
+toward the way the handle moves."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.errors import ConfigError
+from openheart.rotations import rot_z, yaw_of_quat
+from planner.pull_assist import PullAssist, PullAssistConfig
+from robots import spec
+
+
+def _box(lo: tuple[float, float, float], hi: tuple[float, float, float]) -> np.ndarray:
+    return np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+
+
+#: A cabinet front at x in [0, 0.02] facing -x (toward the robot), a vertical bar on it.
+PANEL = _box((0.0, -0.4, 0.2), (0.02, 0.4, 1.0))
+BAR = _box((-0.04, -0.21, 0.55), (0.0, -0.19, 0.75))
+NORMAL = np.array([-1.0, 0.0, 0.0])
+#: Left-finger position at which the pads are 3 cm apart (closed on a handle).
+HOLD_Q = 0.015 + spec.FINGER_PAD_INSET_M
+
+
+def _perception(yaw: float = 0.3) -> ObjectPerception:
+    return ObjectPerception(
+        BAR, PANEL, np.array([-0.6, -0.2, 0.33]), np.array([0, 0, np.sin(yaw / 2), np.cos(yaw / 2)])
+    )
+
+
+def _state(base: np.ndarray, yaw: float = 0.3, finger_q: float = HOLD_Q) -> RobotState:
+    q = np.zeros(27)
+    q[:3], q[3:7] = base, [0.0, 0.0, np.sin(yaw / 2), np.cos(yaw / 2)]
+    q[7 + spec.JOINT_NAMES.index("left_finger")] = finger_q
+    return RobotState(stamp_s=0.0, q=q, v=np.zeros(26))
+
+
+def _command(assist: PullAssist, state: RobotState, lead_world: np.ndarray, close: bool = True) -> Command:
+    """The command whose EE target is ``lead_world`` ahead of the measured EE."""
+    r = rot_z(yaw_of_quat(state.base_quat_xyzw))
+    goal = assist.ee_world(state) + lead_world
+    return Command(r.T @ (goal - state.base_pos_world), np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3), close)
+
+
+def _lead(assist: PullAssist, state: RobotState, cmd: Command) -> np.ndarray:
+    r = rot_z(yaw_of_quat(state.base_quat_xyzw))
+    return state.base_pos_world + r @ cmd.ee_pos_m - assist.ee_world(state)
+
+
+def _held(assist: PullAssist, base: np.ndarray) -> RobotState:
+    """Reset, then one step closing on the handle, so the next step holds it."""
+    assist.reset(_perception())
+    s = _state(base)
+    assist(_command(assist, s, 0.01 * NORMAL), s)
+    return s
+
+
+def test_a_short_outward_lead_is_lengthened_along_its_own_direction() -> None:
+    assist = PullAssist()
+    s = _held(assist, np.array([-0.6, -0.2, 0.33]))
+    lead = np.array([-0.008, 0.004, 0.0])  # 9 mm, mostly out of the panel
+    out = assist(_command(assist, s, lead), s)
+    got = _lead(assist, s, out)
+    assert np.linalg.norm(got) == pytest.approx(0.05, abs=1e-9)
+    np.testing.assert_allclose(got / np.linalg.norm(got), lead / np.linalg.norm(lead), atol=1e-9)
+    assert assist.active_steps == 1
+
+
+def test_commands_that_are_not_a_held_outward_pull_pass_unchanged() -> None:
+    assist = PullAssist()
+    base = np.array([-0.6, -0.2, 0.33])
+    assist.reset(_perception())
+    s = _state(base)
+    first = _command(assist, s, 0.01 * NORMAL)
+    assert assist(first, s) is first  # the first closed step: the grasp is not yet held
+    inward = _command(assist, s, -0.01 * NORMAL)
+    assert assist(inward, s) is inward  # pressing into the handle, as the close phase does
+    open_cmd = _command(assist, s, 0.01 * NORMAL, close=False)
+    assert assist(open_cmd, s) is open_cmd  # letting go
+    s_empty = _state(base, finger_q=spec.FINGER_PAD_INSET_M + 0.005)  # fingers closed on nothing (1 cm)
+    assist(_command(assist, s_empty, 0.01 * NORMAL), s_empty)
+    empty = _command(assist, s_empty, 0.01 * NORMAL)
+    assert assist(empty, s_empty) is empty
+    long_lead = _held(assist, base)
+    far = _command(assist, long_lead, 0.08 * NORMAL)
+    np.testing.assert_allclose(_lead(assist, long_lead, assist(far, long_lead)), 0.08 * NORMAL, atol=1e-9)
+    assert assist.active_steps == 1
+
+
+def test_the_lead_turns_toward_the_handles_motion() -> None:
+    """A side door swings the handle out and sideways: once the EE has moved, the pull follows."""
+    cfg = PullAssistConfig(window_steps=5)
+    assist = PullAssist(cfg)
+    base = np.array([-0.6, -0.2, 0.33])
+    s = _held(assist, base)
+    motion = np.array([-0.6, 0.8, 0.0])  # the way the held handle goes, 53 degrees off the normal
+    lead = 0.02 * NORMAL  # the student keeps pulling straight out
+    for k in range(cfg.window_steps + 1):
+        s = _state(base + 0.002 * k * motion)
+        out = assist(_command(assist, s, lead), s)
+    got = _lead(assist, s, out)
+    want = 0.5 * NORMAL + 0.5 * motion
+    np.testing.assert_allclose(got / np.linalg.norm(got), want / np.linalg.norm(want), atol=1e-6)
+    assert np.linalg.norm(got) == pytest.approx(0.05)
+    # A part pushed shut (the EE moving into the panel) does not steer the pull.
+    s = _held(assist, base)
+    for k in range(cfg.window_steps + 1):
+        s = _state(base - 0.002 * k * NORMAL)
+        out = assist(_command(assist, s, lead), s)
+    np.testing.assert_allclose(_lead(assist, s, out), 0.05 * NORMAL, atol=1e-9)
+
+
+def test_follow_weight_zero_only_lengthens_and_bad_settings_are_refused() -> None:
+    assist = PullAssist(PullAssistConfig(follow_weight=0.0, window_steps=2))
+    base = np.array([-0.6, -0.2, 0.33])
+    s = _held(assist, base)
+    for k in range(4):
+        s = _state(base + np.array([0.0, 0.01 * k, 0.0]))
+        out = assist(_command(assist, s, 0.01 * NORMAL), s)
+    np.testing.assert_allclose(_lead(assist, s, out), 0.05 * NORMAL, atol=1e-9)
+    for bad in ({"lead_min_m": 0.0}, {"lead_min_m": 0.5}, {"follow_weight": 1.5}, {"window_steps": 0}):
+        with pytest.raises(ConfigError):
+            PullAssistConfig(**bad)
+
+
+def test_an_episode_without_an_object_passes_everything() -> None:
+    from openheart.messages import no_object_perception
+
+    assist = PullAssist()
+    s = _state(np.array([-0.6, -0.2, 0.33]))
+    assist.reset(no_object_perception(s))
+    for _ in range(3):
+        c = _command(assist, s, 0.01 * NORMAL)
+        assert assist(c, s) is c
