@@ -92,9 +92,13 @@ class EpisodeResult:
     #: the object's opening direction: left / right / up / down (doors), out (catalogue drawers) or pull
     #: (procedural drawers)
     direction: str = ""
+    #: steps whose command the planner's pull assist changed (:mod:`planner.pull_assist`);
+    #: ``None``: the planner has none
+    pull_assist_steps: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
+        extra = {} if self.pull_assist_steps is None else {"pull_assist_steps": self.pull_assist_steps}
         return {
             "object": self.object,
             "direction": self.direction,
@@ -108,6 +112,7 @@ class EpisodeResult:
             "push_excess_max": self.push_excess_max,
             "push_excess_before_fall": self.push_excess_before_fall,
             "wall_s": self.wall_s,
+            **extra,
         }
 
 
@@ -311,6 +316,9 @@ def run_episode(
         res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
     res.success = res.open_fraction >= SUCCESS_FRACTION
     res.wall_s = time.time() - t_wall
+    assist = getattr(planner, "pull_assist", None)
+    if assist is not None:
+        res.pull_assist_steps = int(assist.active_steps)
     return res
 
 

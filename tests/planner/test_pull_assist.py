@@ -3,6 +3,8 @@ toward the way the handle moves."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -135,3 +137,23 @@ def test_an_episode_without_an_object_passes_everything() -> None:
     for _ in range(3):
         c = _command(assist, s, 0.01 * NORMAL)
         assert assist(c, s) is c
+
+
+def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: Path) -> None:
+    from openheart.cli import main
+    from openheart.evaluation import run_episode
+    from planner.articulated import procedural_objects
+    from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+
+    obj = procedural_objects("train", tmp_path)[0]
+    planner = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    assert "pull_assist_steps" not in run_episode(obj, planner, "ideal", seed=0, episode_s=0.1).record()
+    planner.pull_assist = PullAssist()
+    rec = run_episode(obj, planner, "ideal", seed=0, episode_s=0.1).record()
+    assert rec["pull_assist_steps"] == 0  # 0.1 s: no grasp yet
+    with pytest.raises(SystemExit, match="follow_weight"):
+        main(["eval", "--pull-assist", "follow_weight=2", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="expected FIELD=VALUE"):
+        main(["eval", "--pull-assist", "lead=0.1", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="learned only"):
+        main(["eval", "--planner", "scripted", "--pull-assist", "--objects", "1", "--episodes", "1"])
