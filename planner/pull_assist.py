@@ -8,8 +8,9 @@ directions over what its inputs cannot tell apart, and an average of unit vector
 than each: a short lead is a weak pull, which the part's spring and friction hold.
 
 :class:`PullAssist` changes the EE position command only while the gripper holds something and
-the student pulls outward (as :mod:`planner.hinge_anchor` tells a grasp: the command is "close"
-and the fingers have stopped more than :attr:`PullAssistConfig.hold_finger_min_m` apart):
+the student pulls outward (the command has been "close" for
+:attr:`PullAssistConfig.settle_steps` steps, the fingers have stopped, and the student's lead
+points out of the closed panel):
 
 * the lead (EE target less the measured EE) is lengthened to at least
   :attr:`PullAssistConfig.lead_min_m`;
@@ -44,8 +45,12 @@ from robots import spec
 class PullAssistConfig:
     """Attributes:
     lead_min_m: the shortest lead [m] of a held outward pull (the teacher's is 0.06).
-    hold_finger_min_m: the fingers hold something when they stop farther apart than this [m].
-    settle_mps: ... and close no faster than this [m/s].
+    settle_steps: the gripper command must have been "close" this many steps (the fingers take
+        about 0.1 s to close) before a pull counts as held.
+    settle_mps: ... and the fingers must close no faster than this [m/s].
+    hold_finger_min_m: ... and stop farther apart than this [m]. The fingers' closed stop is
+        17 mm apart, as thin as the thinnest grips (a U-handle's 12-24 mm), so the gap cannot
+        tell a grasp from a miss; 0: not asked.
     outward_min: the student's lead must point this far out of the closed panel (cosine with
         its normal) to count as a pull.
     window_steps: steps over which the EE's recent motion is taken.
@@ -54,8 +59,9 @@ class PullAssistConfig:
     """
 
     lead_min_m: float = 0.05
-    hold_finger_min_m: float = 0.02
+    settle_steps: int = 10
     settle_mps: float = 0.02
+    hold_finger_min_m: float = 0.0
     outward_min: float = 0.2
     window_steps: int = 10
     motion_min_m: float = 0.005
@@ -66,6 +72,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist lead_min_m {self.lead_min_m}: in (0, 0.15] m")
         if not 0.0 <= self.follow_weight <= 1.0:
             raise ConfigError(f"pull assist follow_weight {self.follow_weight}: in [0, 1]")
+        if self.settle_steps < 1:
+            raise ConfigError(f"pull assist settle_steps {self.settle_steps}: >= 1")
         if self.window_steps < 1:
             raise ConfigError(f"pull assist window_steps {self.window_steps}: >= 1")
 
@@ -84,7 +92,7 @@ class PullAssist:
         self.kin = arm_kinematics()
         self._normal: np.ndarray | None = None
         self._recent: deque[np.ndarray] = deque(maxlen=self.config.window_steps + 1)
-        self._prev_close = False
+        self._closed_steps = 0
         self._prev_finger: float | None = None
         self.active_steps = 0
 
@@ -92,7 +100,7 @@ class PullAssist:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
         self._normal = handle_frame(perception).normal if has_object else None
         self._recent.clear()
-        self._prev_close, self._prev_finger = False, None
+        self._closed_steps, self._prev_finger = 0, None
         self.active_steps = 0
 
     def ee_world(self, state: RobotState) -> np.ndarray:
@@ -104,8 +112,9 @@ class PullAssist:
         cfg = self.config
         finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
         speed = 0.0 if self._prev_finger is None else abs(finger - self._prev_finger) / self.control_dt_s
-        holding = self._prev_close and cmd.gripper_close and finger > cfg.hold_finger_min_m and speed < cfg.settle_mps
-        self._prev_close, self._prev_finger = bool(cmd.gripper_close), finger
+        self._closed_steps = self._closed_steps + 1 if cmd.gripper_close else 0
+        self._prev_finger = finger
+        holding = self._closed_steps > cfg.settle_steps and finger >= cfg.hold_finger_min_m and speed < cfg.settle_mps
         if not holding or self._normal is None:
             self._recent.clear()
             return cmd

@@ -53,10 +53,12 @@ def _lead(assist: PullAssist, state: RobotState, cmd: Command) -> np.ndarray:
 
 
 def _held(assist: PullAssist, base: np.ndarray) -> RobotState:
-    """Reset, then one step closing on the handle, so the next step holds it."""
+    """Reset, then the steps closing on the handle, so the next step holds it."""
     assist.reset(_perception())
     s = _state(base)
-    assist(_command(assist, s, 0.01 * NORMAL), s)
+    for _ in range(assist.config.settle_steps):
+        c = _command(assist, s, 0.01 * NORMAL)
+        assert assist(c, s) is c
     return s
 
 
@@ -74,18 +76,21 @@ def test_a_short_outward_lead_is_lengthened_along_its_own_direction() -> None:
 def test_commands_that_are_not_a_held_outward_pull_pass_unchanged() -> None:
     assist = PullAssist()
     base = np.array([-0.6, -0.2, 0.33])
-    assist.reset(_perception())
-    s = _state(base)
-    first = _command(assist, s, 0.01 * NORMAL)
-    assert assist(first, s) is first  # the first closed step: the grasp is not yet held
+    s = _held(assist, base)  # the first settle_steps closed steps pass: the fingers are closing
     inward = _command(assist, s, -0.01 * NORMAL)
     assert assist(inward, s) is inward  # pressing into the handle, as the close phase does
     open_cmd = _command(assist, s, 0.01 * NORMAL, close=False)
     assert assist(open_cmd, s) is open_cmd  # letting go
-    s_empty = _state(base, finger_q=spec.FINGER_PAD_INSET_M + 0.005)  # fingers closed on nothing (1 cm)
-    assist(_command(assist, s_empty, 0.01 * NORMAL), s_empty)
-    empty = _command(assist, s_empty, 0.01 * NORMAL)
-    assert assist(empty, s_empty) is empty
+    picky = PullAssist(PullAssistConfig(hold_finger_min_m=0.02, settle_steps=1))
+    picky.reset(_perception())
+    s_empty = _state(base, finger_q=spec.FINGER_PAD_INSET_M + 0.005)  # fingers 1 cm apart
+    for _ in range(3):
+        empty = _command(picky, s_empty, 0.01 * NORMAL)
+        assert picky(empty, s_empty) is empty
+    moving = _held(assist, base)
+    closing = _state(base, finger_q=HOLD_Q + 0.01)
+    c = _command(assist, closing, 0.01 * NORMAL)
+    assert assist(c, closing) is c  # the fingers still moving (1 m/s)
     long_lead = _held(assist, base)
     far = _command(assist, long_lead, 0.08 * NORMAL)
     np.testing.assert_allclose(_lead(assist, long_lead, assist(far, long_lead)), 0.08 * NORMAL, atol=1e-9)
@@ -123,7 +128,14 @@ def test_follow_weight_zero_only_lengthens_and_bad_settings_are_refused() -> Non
         s = _state(base + np.array([0.0, 0.01 * k, 0.0]))
         out = assist(_command(assist, s, 0.01 * NORMAL), s)
     np.testing.assert_allclose(_lead(assist, s, out), 0.05 * NORMAL, atol=1e-9)
-    for bad in ({"lead_min_m": 0.0}, {"lead_min_m": 0.5}, {"follow_weight": 1.5}, {"window_steps": 0}):
+    bad_settings = (
+        {"lead_min_m": 0.0},
+        {"lead_min_m": 0.5},
+        {"follow_weight": 1.5},
+        {"window_steps": 0},
+        {"settle_steps": 0},
+    )
+    for bad in bad_settings:
         with pytest.raises(ConfigError):
             PullAssistConfig(**bad)
 
