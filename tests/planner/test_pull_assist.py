@@ -87,7 +87,7 @@ def test_commands_that_are_not_a_held_outward_pull_pass_unchanged() -> None:
     for _ in range(3):
         empty = _command(picky, s_empty, 0.01 * NORMAL)
         assert picky(empty, s_empty) is empty
-    moving = _held(assist, base)
+    _held(assist, base)
     closing = _state(base, finger_q=HOLD_Q + 0.01)
     c = _command(assist, closing, 0.01 * NORMAL)
     assert assist(c, closing) is c  # the fingers still moving (1 m/s)
