@@ -64,11 +64,20 @@ def panel_normal(panel_points: torch.Tensor) -> torch.Tensor:
 class HingeAnchor:
     """The estimate of :mod:`planner.hinge_anchor` for ``num_envs`` envs stepped together."""
 
-    def __init__(self, num_envs: int, mode: str = "point") -> None:
+    def __init__(self, num_envs: int, mode: str = "point", settle_steps: int = 0) -> None:
+        """``settle_steps`` > 0: a grasp holds once the gripper command has been "close" for more
+        than this many steps, whatever the finger gap (the fingers' closed stop, 17 mm apart, is
+        as thin as the thinner grips, so the gap test of stage 26 misses most grasps of U-handles
+        and thin bars); 0: the gap test (:data:`HOLD_FINGER_MIN_M`)."""
         if mode not in ANCHOR_MODES:
             raise ValueError(f"unknown hinge anchor mode {mode!r}; choose one of {ANCHOR_MODES}")
+        if settle_steps < 0:
+            raise ValueError(f"settle_steps {settle_steps}: >= 0")
         self.num_envs = num_envs
         self.mode = mode
+        self.settle_steps = settle_steps
+        #: Consecutive steps each env's gripper command has been "close".
+        self.closed_steps = torch.zeros(num_envs, dtype=torch.long)
         #: Whether each env holds an anchor, and whether its gripper held something last step.
         self.anchored = torch.zeros(num_envs, dtype=torch.bool)
         self.holding = torch.zeros(num_envs, dtype=torch.bool)
@@ -86,12 +95,18 @@ class HingeAnchor:
             envs = torch.ones(self.num_envs, dtype=torch.bool)
         self.anchored[envs] = False
         self.holding[envs] = False
+        self.closed_steps[envs] = 0
 
     def __call__(self, groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor) -> torch.Tensor:
         """This step's alpha (n, 3, base frame) from the raw observation groups
         (:meth:`planner.networks.PlannerModel.groups`) and ArtIEst's ``alpha_mix``."""
         pro = groups["raw_proprio"]
-        holding = (pro[:, GRIP_COMMAND] > 0.0) & (pro[:, FINGER] > HOLD_FINGER_MIN_M)
+        closed = pro[:, GRIP_COMMAND] > 0.0
+        self.closed_steps = torch.where(closed, self.closed_steps + 1, 0)
+        if self.settle_steps > 0:
+            holding = self.closed_steps > self.settle_steps
+        else:
+            holding = closed & (pro[:, FINGER] > HOLD_FINGER_MIN_M)
         new_grasp = holding & ~self.holding
         self.holding = holding
         if not (new_grasp | (self.anchored & holding)).any():

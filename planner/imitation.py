@@ -72,6 +72,7 @@ from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.overrides import apply_overrides
 from planner.config import save_config
+from planner.hinge_anchor import HingeAnchor
 from planner.networks import with_history_taps
 from planner.observations import PROPRIO_GROUPS, action_to_command, command_to_action
 from planner.policy import HingeAnchoredPlanner, LearnedPlanner, OracleAlphaPlanner
@@ -282,6 +283,8 @@ class Collection:
             this scale (``OracleAlphaPlanner.alpha_error_scale_rad``).
         hinge_anchor: the student's actor sees ArtIEst's alpha carried round the hinge
             (:class:`HingeAnchoredPlanner`), and its samples record that alpha.
+        hinge_anchor_mode, hinge_anchor_settle_steps: that anchor's settings
+            (:class:`planner.hinge_anchor.HingeAnchor`).
     """
 
     teacher: str = "scripted"
@@ -293,6 +296,8 @@ class Collection:
     oracle_alpha: bool = False
     oracle_alpha_noise_rad: float = 0.0
     hinge_anchor: bool = False
+    hinge_anchor_mode: str = "point"
+    hinge_anchor_settle_steps: int = 0
 
 
 _w: dict[str, Any] = {}
@@ -304,6 +309,8 @@ def _init(checkpoint: str, beta: float, split: str, c: Collection) -> None:
     student = kind.from_checkpoint(checkpoint)
     if isinstance(student, OracleAlphaPlanner):
         student.alpha_error_scale_rad = c.oracle_alpha_noise_rad
+    if isinstance(student, HingeAnchoredPlanner):
+        student.configure_anchor(c.hinge_anchor_mode, c.hinge_anchor_settle_steps)
     planner = DaggerPlanner(student, beta, c.teacher, c.teacher_set)
     planner.grasp_weight, planner.pull_weight = c.grasp_weight, c.pull_weight
     _w.update(planner=planner, objs=load_objects(split, c.extra), tracker_set=c.tracker_set)
@@ -515,6 +522,8 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "oracle_alpha": False,
     "oracle_alpha_noise_deg": 0.0,
     "hinge_anchor": False,
+    "hinge_anchor_mode": "point",
+    "hinge_anchor_settle_steps": 0,
 }
 
 
@@ -586,6 +595,8 @@ def run(
     oracle_alpha: bool = False,
     oracle_alpha_noise_deg: float = 0.0,
     hinge_anchor: bool = False,
+    hinge_anchor_mode: str = "point",
+    hinge_anchor_settle_steps: int = 0,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -621,7 +632,14 @@ def run(
 
     ``hinge_anchor``: the student's actor sees ArtIEst's alpha carried round the hinge while its
     grasp holds (:class:`planner.policy.HingeAnchoredPlanner`), in its samples as well; evaluate
-    such a student with ``openheart eval --hinge-anchor``."""
+    such a student with ``openheart eval --hinge-anchor``; ``hinge_anchor_mode`` and
+    ``hinge_anchor_settle_steps`` set that anchor (:class:`planner.hinge_anchor.HingeAnchor`)."""
+    if (hinge_anchor_mode != "point" or hinge_anchor_settle_steps) and not hinge_anchor:
+        raise ConfigError("--hinge-anchor-mode and --hinge-anchor-settle-steps need --hinge-anchor")
+    try:
+        HingeAnchor(1, hinge_anchor_mode, hinge_anchor_settle_steps)
+    except ValueError as e:
+        raise ConfigError(str(e)) from e
     if hinge_anchor and oracle_alpha:
         raise ConfigError("--hinge-anchor and --oracle-alpha each replace the student's alpha; choose one")
     if oracle_alpha_noise_deg < 0 or (oracle_alpha_noise_deg and not oracle_alpha):
@@ -658,6 +676,8 @@ def run(
         "oracle_alpha": oracle_alpha,
         "oracle_alpha_noise_deg": oracle_alpha_noise_deg,
         "hinge_anchor": hinge_anchor,
+        "hinge_anchor_mode": hinge_anchor_mode,
+        "hinge_anchor_settle_steps": hinge_anchor_settle_steps,
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -692,6 +712,8 @@ def run(
         oracle_alpha=oracle_alpha,
         oracle_alpha_noise_rad=float(np.deg2rad(oracle_alpha_noise_deg)),
         hinge_anchor=hinge_anchor,
+        hinge_anchor_mode=hinge_anchor_mode,
+        hinge_anchor_settle_steps=hinge_anchor_settle_steps,
     )
     for k, rnd in enumerate(rounds):
         if k < len(report["rounds"]):
@@ -887,6 +909,7 @@ def main(argv: list[str] | None = None) -> None:
         help="the student's actor sees ArtIEst's alpha carried round the hinge while its grasp holds "
         "(planner.hinge_anchor; evaluate it with openheart eval --hinge-anchor)",
     )
+    _anchor_arguments(p)
     a = p.parse_args(argv)
     run(
         a.init,
@@ -917,6 +940,28 @@ def main(argv: list[str] | None = None) -> None:
         a.oracle_alpha,
         a.oracle_alpha_noise_deg,
         a.hinge_anchor,
+        a.hinge_anchor_mode,
+        a.hinge_anchor_settle_steps,
+    )
+
+
+def _anchor_arguments(p: argparse.ArgumentParser) -> None:
+    """The hinge anchor's settings, shared by ``planner.imitation`` and ``openheart eval``."""
+    from planner.hinge_anchor import ANCHOR_MODES
+
+    p.add_argument(
+        "--hinge-anchor-mode",
+        choices=ANCHOR_MODES,
+        default="point",
+        help="with --hinge-anchor: point (stage 26), or line: drop the part of hinge - EE along the hinge axis",
+    )
+    p.add_argument(
+        "--hinge-anchor-settle-steps",
+        type=int,
+        default=0,
+        metavar="N",
+        help="with --hinge-anchor: a grasp holds once the gripper has been closed N steps (0: the finger-gap "
+        "test of stage 26, which misses grasps of grips thinner than 2 cm)",
     )
 
 

@@ -228,6 +228,11 @@ class HingeAnchoredPlanner(LearnedPlanner):
         self.anchor = HingeAnchor(1)
         self.last_alpha_artiest = np.zeros(3)
 
+    def configure_anchor(self, mode: str = "point", settle_steps: int = 0) -> None:
+        """Use a :class:`~planner.hinge_anchor.HingeAnchor` of this ``mode`` and grasp test
+        (``settle_steps``; see there) from the next episode on."""
+        self.anchor = HingeAnchor(1, mode, settle_steps)
+
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
         self.anchor.reset()

@@ -35,6 +35,9 @@ from planner.hinge_anchor import REVOLUTE_RADIUS_MAX_M, HingeAnchor
 from planner.networks import direction_error_rad
 from planner.policy import ORACLE_STUDENT_CHECKPOINT
 
+#: The grasp test of the ``anchored_line_settled`` row: the gripper closed this many steps.
+SETTLE_STEPS = 10
+
 #: Bands [lo, hi) of the open fraction in the ``--tracking`` readout (0.03: the opening mask's
 #: threshold; 0.33: the success threshold).
 OPEN_BANDS = ((0.03, 0.15), (0.15, 0.33), (0.33, 1.01))
@@ -103,7 +106,7 @@ def track_rotation(
 
 
 def anchored(
-    groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs: int, mode: str = "point"
+    groups: dict[str, torch.Tensor], alpha_mix: torch.Tensor, num_envs: int, mode: str = "point", settle_steps: int = 0
 ) -> torch.Tensor:
     """:class:`planner.hinge_anchor.HingeAnchor`'s alpha (its ``mode``) on step-major rows of
     ``num_envs`` envs (an env's episode starts where its history is one repeated frame, as after
@@ -114,7 +117,7 @@ def anchored(
     hist = groups["raw_history"].reshape(n, HISTORY_LEN, -1)
     starts = (hist - hist[:, :1]).abs().amax(dim=(1, 2)) < 1e-7
     keys = ("raw_proprio", "raw_heading", "raw_ee_to_handle", "raw_safe_panel")
-    anchor, out = HingeAnchor(num_envs, mode), []
+    anchor, out = HingeAnchor(num_envs, mode, settle_steps), []
     for i in range(0, n, num_envs):
         rows = slice(i, i + num_envs)
         anchor.reset(starts[rows])
@@ -151,6 +154,7 @@ def tracking(checkpoint: Path, obs: torch.Tensor, num_envs: int) -> dict[str, An
         "truth_tracked": track_rotation(gt, disp, opening, num_envs),
         "anchored": anchored(g, art.alpha_mix, num_envs),
         "anchored_line": anchored(g, art.alpha_mix, num_envs, "line"),
+        "anchored_line_settled": anchored(g, art.alpha_mix, num_envs, "line", SETTLE_STEPS),
     }
 
     def mean(e: torch.Tensor, rows: torch.Tensor) -> float:

@@ -74,6 +74,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
     )
     p.add_argument(
+        "--hinge-anchor-mode",
+        choices=("point", "line"),  # planner.hinge_anchor.ANCHOR_MODES, without importing torch here
+        default="point",
+        help="with --hinge-anchor: point (stage 26), or line: drop the part of hinge - EE along the hinge axis",
+    )
+    p.add_argument(
+        "--hinge-anchor-settle-steps",
+        type=int,
+        default=0,
+        metavar="N",
+        help="with --hinge-anchor: a grasp holds once the gripper has been closed N steps (0: the finger-gap "
+        "test of stage 26, which misses grasps of grips thinner than 2 cm)",
+    )
+    p.add_argument(
         "--pull-assist",
         nargs="*",
         default=None,
@@ -182,6 +196,11 @@ def _eval(args: argparse.Namespace) -> int:
             raise SystemExit("--oracle-alpha-error-deg needs --oracle-alpha")
         if args.hinge_anchor and args.oracle_alpha:
             raise SystemExit("--hinge-anchor and --oracle-alpha each replace the actor's alpha; choose one")
+        anchor = (args.hinge_anchor_mode, args.hinge_anchor_settle_steps)
+        if anchor != ("point", 0) and not args.hinge_anchor:
+            raise SystemExit("--hinge-anchor-mode and --hinge-anchor-settle-steps need --hinge-anchor")
+        if args.hinge_anchor_settle_steps < 0:
+            raise SystemExit("--hinge-anchor-settle-steps must be >= 0")
         kind = (
             OracleAlphaPlanner if args.oracle_alpha else HingeAnchoredPlanner if args.hinge_anchor else LearnedPlanner
         )
@@ -196,11 +215,18 @@ def _eval(args: argparse.Namespace) -> int:
             except ConfigError as e:
                 raise SystemExit(str(e)) from e
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
-        make = partial(_with_alpha_error, load, math.radians(args.oracle_alpha_error_deg), assist)
+        make = partial(
+            _with_alpha_error,
+            load,
+            math.radians(args.oracle_alpha_error_deg),
+            assist,
+            anchor if args.hinge_anchor else None,
+        )
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
         if args.hinge_anchor:
             out["hinge_anchor"] = True
+            out["hinge_anchor_mode"], out["hinge_anchor_settle_steps"] = anchor
         if assist is not None:
             from dataclasses import asdict
 
@@ -221,11 +247,16 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def _with_alpha_error(load: Callable[[], Any], error_rad: float, assist: Any = None) -> Any:
-    """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle, and a
-    :class:`planner.pull_assist.PullAssist` of config ``assist`` where one is given (module
-    level, so the eval's worker processes can unpickle it)."""
+def _with_alpha_error(
+    load: Callable[[], Any], error_rad: float, assist: Any = None, anchor: tuple[str, int] | None = None
+) -> Any:
+    """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle, a
+    :class:`planner.pull_assist.PullAssist` of config ``assist`` where one is given, and its hinge
+    anchor set to ``anchor`` (mode, settle steps) where one is given (module level, so the
+    eval's worker processes can unpickle it)."""
     planner = load()
+    if anchor is not None:
+        planner.configure_anchor(*anchor)
     if error_rad:
         planner.alpha_error_rad = error_rad
     if assist is not None:

@@ -148,3 +148,33 @@ def test_the_line_mode_ignores_fingers_sliding_along_the_hinge_axis() -> None:
     assert float(torch.nn.functional.cosine_similarity(tilted, truth, dim=0)) < 0.995
     with pytest.raises(ValueError, match="mode"):
         HingeAnchor(1, mode="plane")
+
+
+def test_the_settled_grasp_test_anchors_grips_thinner_than_the_gap_test_sees() -> None:
+    """A 16 mm U-handle: the fingers stop 16 mm apart, under HOLD_FINGER_MIN_M, so the gap test
+    never anchors; the settled test anchors once the gripper has been closed settle_steps."""
+    to_base = _rz(-YAW)
+    closed = (to_base @ (HINGE - P0))[None]
+    gap, settled = HingeAnchor(1), HingeAnchor(1, mode="line", settle_steps=3)
+    outs = {"gap": [], "settled": []}
+    for k in range(8):
+        theta = 0.0 if k < 4 else 0.1 * k
+        for name, a in (("gap", gap), ("settled", settled)):
+            outs[name].append(a(_groups(_handle(theta), True, 0.016), closed)[0])
+    assert all(torch.equal(o, closed[0]) for o in outs["gap"])
+    assert not bool(gap.anchored[0]) and bool(settled.anchored[0])
+    ee = _handle(0.7)
+    torch.testing.assert_close(outs["settled"][-1], to_base @ (HINGE - ee), atol=2e-3, rtol=0.0)
+    with pytest.raises(ValueError, match="settle_steps"):
+        HingeAnchor(1, settle_steps=-1)
+
+
+def test_the_eval_cli_knows_the_anchor_modes_and_wants_the_anchor_for_them() -> None:
+    from openheart.cli import main
+    from planner.hinge_anchor import ANCHOR_MODES
+
+    with pytest.raises(SystemExit, match="need --hinge-anchor"):
+        main(["eval", "--hinge-anchor-mode", "line", "--objects", "1", "--episodes", "1"])
+    for mode in ANCHOR_MODES:  # the CLI's choices are the module's modes
+        with pytest.raises(SystemExit, match="need --hinge-anchor"):
+            main(["eval", "--hinge-anchor-mode", mode, "--hinge-anchor-settle-steps", "3", "--objects", "1"])
