@@ -13,7 +13,9 @@ the student pulls outward (the command has been "close" for
 points out of the closed panel):
 
 * the lead (EE target less the measured EE) is lengthened to at least
-  :attr:`PullAssistConfig.lead_min_m`;
+  :attr:`PullAssistConfig.lead_min_m`, and turned out of the closed panel where it points along
+  it (:attr:`PullAssistConfig.outward_floor`): every part's handle starts to move out of the
+  panel, and a student stalled on a top-hinged flap was seen pushing it straight up;
 * once the EE has moved :attr:`PullAssistConfig.motion_min_m` within the last
   :attr:`PullAssistConfig.window_steps` steps, the lead's direction is turned toward that
   motion by :attr:`PullAssistConfig.follow_weight`: a held handle moves the way the part lets
@@ -51,8 +53,12 @@ class PullAssistConfig:
     hold_finger_min_m: ... and stop farther apart than this [m]. The fingers' closed stop is
         17 mm apart, as thin as the thinnest grips (a U-handle's 12-24 mm), so the gap cannot
         tell a grasp from a miss; 0: not asked.
-    outward_min: the student's lead must point this far out of the closed panel (cosine with
-        its normal) to count as a pull.
+    pass_below: a lead whose cosine with the closed panel's outward normal is below this passes
+        unchanged (pressing into the handle, as the close phase does, or pushing the part shut).
+    outward_floor: the lead's outward part is raised to at least this, against its part in the
+        panel's plane (a unit direction split in two): a stalled student that pushes along the
+        panel is turned to pull out of it as well, the way every part's handle starts to move
+        (1: at least 45 degrees out of the plane; 0: the student's own direction).
     window_steps: steps over which the EE's recent motion is taken.
     motion_min_m: the EE must have moved this far [m] over the window for its motion to steer.
     follow_weight: weight of the motion's direction against the student's (0: lengthen only).
@@ -62,7 +68,8 @@ class PullAssistConfig:
     settle_steps: int = 10
     settle_mps: float = 0.02
     hold_finger_min_m: float = 0.0
-    outward_min: float = 0.2
+    pass_below: float = -0.5
+    outward_floor: float = 1.0
     window_steps: int = 10
     motion_min_m: float = 0.005
     follow_weight: float = 0.5
@@ -70,6 +77,10 @@ class PullAssistConfig:
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
             raise ConfigError(f"pull assist lead_min_m {self.lead_min_m}: in (0, 0.15] m")
+        if not -1.0 <= self.pass_below <= 1.0:
+            raise ConfigError(f"pull assist pass_below {self.pass_below}: a cosine in [-1, 1]")
+        if self.outward_floor < 0.0:
+            raise ConfigError(f"pull assist outward_floor {self.outward_floor}: >= 0")
         if not 0.0 <= self.follow_weight <= 1.0:
             raise ConfigError(f"pull assist follow_weight {self.follow_weight}: in [0, 1]")
         if self.settle_steps < 1:
@@ -124,9 +135,13 @@ class PullAssist:
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
         length = float(np.linalg.norm(lead))
-        if length < 1e-6 or float(lead @ self._normal) < cfg.outward_min * length:
-            return cmd  # not pulling out of the panel: closing on the handle, or pushing it shut
+        if length < 1e-6 or float(lead @ self._normal) < cfg.pass_below * length:
+            return cmd  # pressing into the panel: closing on the handle, or pushing the part shut
         u = lead / length
+        out = float(u @ self._normal)
+        if out < cfg.outward_floor:
+            u = u + (cfg.outward_floor - out) * self._normal
+            u = u / float(np.linalg.norm(u))
         motion = ee - self._recent[0]
         moved = float(np.linalg.norm(motion))
         if moved >= cfg.motion_min_m and cfg.follow_weight > 0.0:
