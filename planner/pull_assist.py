@@ -13,9 +13,11 @@ the student pulls outward (the command has been "close" for
 points out of the closed panel):
 
 * the lead (EE target less the measured EE) is lengthened to at least
-  :attr:`PullAssistConfig.lead_min_m`, and turned out of the closed panel where it points along
-  it (:attr:`PullAssistConfig.outward_floor`): every part's handle starts to move out of the
-  panel, and a student stalled on a top-hinged flap was seen pushing it straight up;
+  :attr:`PullAssistConfig.lead_min_m`. Optionally (:attr:`PullAssistConfig.outward_floor`) it
+  is also turned out of the closed panel where it points along it: every part's handle starts
+  to move out of the panel, and a student stalled on a top-hinged flap was seen pushing it
+  straight up. On the test screen that helped the flaps and cost the side doors, so it is off
+  by default (docs/planner.md, "Stage 28");
 * once the EE has moved :attr:`PullAssistConfig.motion_min_m` within the last
   :attr:`PullAssistConfig.window_steps` steps, the lead's direction is turned toward that
   motion by :attr:`PullAssistConfig.follow_weight`: a held handle moves the way the part lets
@@ -54,7 +56,8 @@ class PullAssistConfig:
         17 mm apart, as thin as the thinnest grips (a U-handle's 12-24 mm), so the gap cannot
         tell a grasp from a miss; 0: not asked.
     pass_below: a lead whose cosine with the closed panel's outward normal is below this passes
-        unchanged (pressing into the handle, as the close phase does, or pushing the part shut).
+        unchanged (pressing into the handle, as the close phase does, pushing the part shut, or
+        pushing along the panel).
     outward_floor: the lead's outward part is raised to at least this, against its part in the
         panel's plane (a unit direction split in two): a stalled student that pushes along the
         panel is turned to pull out of it as well, the way every part's handle starts to move
@@ -68,8 +71,8 @@ class PullAssistConfig:
     settle_steps: int = 10
     settle_mps: float = 0.02
     hold_finger_min_m: float = 0.0
-    pass_below: float = -0.5
-    outward_floor: float = 1.0
+    pass_below: float = 0.2
+    outward_floor: float = 0.0
     window_steps: int = 10
     motion_min_m: float = 0.005
     follow_weight: float = 0.5

@@ -63,7 +63,7 @@ def _held(assist: PullAssist, base: np.ndarray) -> RobotState:
 
 
 def test_a_short_outward_lead_is_lengthened_along_its_own_direction() -> None:
-    assist = PullAssist(PullAssistConfig(outward_floor=0.0))
+    assist = PullAssist()
     s = _held(assist, np.array([-0.6, -0.2, 0.33]))
     lead = np.array([-0.008, 0.004, 0.0])  # 9 mm, mostly out of the panel
     out = assist(_command(assist, s, lead), s)
@@ -76,7 +76,7 @@ def test_a_short_outward_lead_is_lengthened_along_its_own_direction() -> None:
 def test_a_lead_along_the_panel_is_turned_out_of_it() -> None:
     """A stalled student pushing a top-hinged flap straight up: the pull is turned to 45 degrees
     out of the panel (outward_floor 1), and past pass_below it is left alone."""
-    assist = PullAssist()
+    assist = PullAssist(PullAssistConfig(outward_floor=1.0, pass_below=-0.5))
     s = _held(assist, np.array([-0.6, -0.2, 0.33]))
     up = np.array([0.0, 0.0, 0.009])
     got = _lead(assist, s, assist(_command(assist, s, up), s))
@@ -85,6 +85,10 @@ def test_a_lead_along_the_panel_is_turned_out_of_it() -> None:
     slanted = np.array([0.006, 0.0, 0.008])  # cosine -0.6 with the outward normal
     c = _command(assist, s, slanted)
     assert assist(c, s) is c
+    default = PullAssist()  # the default passes a lead along the panel as it is
+    s = _held(default, np.array([-0.6, -0.2, 0.33]))
+    c = _command(default, s, up)
+    assert default(c, s) is c
 
 
 def test_commands_that_are_not_a_held_outward_pull_pass_unchanged() -> None:
