@@ -66,9 +66,9 @@ class HingeAnchor:
 
     def __init__(self, num_envs: int, mode: str = "point", settle_steps: int = 0) -> None:
         """``settle_steps`` > 0: a grasp holds once the gripper command has been "close" for more
-        than this many steps, whatever the finger gap (the fingers' closed stop, 17 mm apart, is
-        as thin as the thinner grips, so the gap test of stage 26 misses most grasps of U-handles
-        and thin bars); 0: the gap test (:data:`HOLD_FINGER_MIN_M`)."""
+        than this many steps, whatever the finger gap (the fingers' closed stop on the tracker,
+        17 mm apart, is as thin as the thinner grips, so the gap test of stage 26 misses most
+        grasps of U-handles and thin bars); 0: the gap test (:data:`HOLD_FINGER_MIN_M`)."""
         if mode not in ANCHOR_MODES:
             raise ValueError(f"unknown hinge anchor mode {mode!r}; choose one of {ANCHOR_MODES}")
         if settle_steps < 0:

@@ -49,12 +49,14 @@ from robots import spec
 class PullAssistConfig:
     """Attributes:
     lead_min_m: the shortest lead [m] of a held outward pull (the teacher's is 0.06).
-    settle_steps: the gripper command must have been "close" this many steps (the fingers take
-        about 0.1 s to close) before a pull counts as held.
-    settle_mps: ... and the fingers must close no faster than this [m/s].
-    hold_finger_min_m: ... and stop farther apart than this [m]. The fingers' closed stop is
-        17 mm apart, as thin as the thinnest grips (a U-handle's 12-24 mm), so the gap cannot
-        tell a grasp from a miss; 0: not asked.
+    settle_steps: the gripper command must have been "close" more than this many steps before
+        a pull counts as held.
+    settle_mps: ... and the fingers must close no faster than this [m/s] (from open they take
+        0.3-0.5 s to close on a handle).
+    hold_finger_min_m: ... and stop farther apart than this [m]. The fingers' closed stop on
+        the tracker is 17 mm apart (``controllers.ideal``), and on the legged robot a held
+        U-handle reads 16 mm: as thin as the thinner grips (U-handles 12-24 mm), so the gap
+        cannot tell a grasp from a miss; 0: not asked.
     pass_below: a lead whose cosine with the closed panel's outward normal is below this passes
         unchanged (pressing into the handle, as the close phase does, pushing the part shut, or
         pushing along the panel).
