@@ -216,7 +216,7 @@ def _eval(args: argparse.Namespace) -> int:
                 raise SystemExit(str(e)) from e
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
         make = partial(
-            _with_alpha_error,
+            _configured_planner,
             load,
             math.radians(args.oracle_alpha_error_deg),
             assist,
@@ -247,7 +247,7 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def _with_alpha_error(
+def _configured_planner(
     load: Callable[[], Any], error_rad: float, assist: Any = None, anchor: tuple[str, int] | None = None
 ) -> Any:
     """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle, a
