@@ -946,7 +946,8 @@ def main(argv: list[str] | None = None) -> None:
 
 
 def _anchor_arguments(p: argparse.ArgumentParser) -> None:
-    """The hinge anchor's settings, shared by ``planner.imitation`` and ``openheart eval``."""
+    """The hinge anchor's settings (``openheart eval`` writes the same two out, so that its
+    parser does not import torch)."""
     from planner.hinge_anchor import ANCHOR_MODES
 
     p.add_argument(
