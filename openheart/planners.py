@@ -21,7 +21,8 @@ def make_planner(name: str, **kwargs: object) -> Planner:
     Args:
         name: ``scripted`` or ``learned``.
         kwargs: ``scripted``: ``mode`` (``stand`` / ``reach`` / ``handle``), ``config``;
-            ``learned``: ``checkpoint`` (path; the committed one by default), ``deterministic``.
+            ``learned``: ``checkpoint`` (path; the committed one by default), ``deterministic``,
+            ``pull_assist`` (``True``: send its commands through :mod:`planner.pull_assist`).
     """
     if name == "scripted":
         from planner.scripted import ScriptedPlanner
@@ -35,8 +36,14 @@ def make_planner(name: str, **kwargs: object) -> Planner:
                 f"the learned planner is not available in this installation ({e}); use --planner scripted"
             ) from e
         checkpoint = kwargs.pop("checkpoint", None) or DEFAULT_CHECKPOINT
+        assist = bool(kwargs.pop("pull_assist", False))
         path = Path(str(checkpoint))
         if not path.is_file():
             raise CheckpointError(f"planner checkpoint not found: {path}; train one with `openheart train`")
-        return LearnedPlanner.from_checkpoint(path, **kwargs)  # type: ignore[arg-type]
+        planner = LearnedPlanner.from_checkpoint(path, **kwargs)  # type: ignore[arg-type]
+        if assist:
+            from planner.pull_assist import PullAssist
+
+            planner.pull_assist = PullAssist()
+        return planner
     raise ConfigError(f"unknown planner {name!r}; choose one of {', '.join(PLANNERS)}")

@@ -20,6 +20,12 @@ from openheart.transport import ZenohSettings
 log = logging.getLogger(__name__)
 
 
+PULL_ASSIST_HELP = (
+    "the learned planner lengthens a held pull's EE lead and turns it toward the way the handle moves "
+    "(planner.pull_assist; off by default)"
+)
+
+
 def _endpoints(text: str | None) -> tuple[str, ...] | None:
     if text is None:
         return None
@@ -77,6 +83,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--planner", choices=PLANNERS, default="scripted")
     p.add_argument("--mode", choices=("stand", "reach", "handle"), default="handle", help="scripted planner's mode")
     p.add_argument("--checkpoint", type=Path, default=None, help="learned planner's checkpoint")
+    p.add_argument("--pull-assist", action="store_true", help=PULL_ASSIST_HELP)
     _add_common(p)
     p.set_defaults(handler=_planner)
 
@@ -96,6 +103,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     r.add_argument("--mode", choices=("stand", "reach", "handle"), default="handle", help="scripted planner's mode")
     r.add_argument("--checkpoint", type=Path, default=None, help="learned planner's checkpoint")
+    r.add_argument("--pull-assist", action="store_true", help=PULL_ASSIST_HELP)
     r.add_argument("--out", type=Path, default=None, help="write summary.json (and logs/, video.mp4) here")
     r.add_argument("--video", action="store_true", help="record an MP4 (needs --out)")
     r.add_argument("--inprocess", action="store_true", help="run the same episode in this process, without Zenoh")
@@ -146,12 +154,15 @@ def _controller(args: argparse.Namespace) -> int:
     return run_service(lambda: ControllerService(bus, keys, low_level, fresh_low_level, args.command_timeout), bus)
 
 
-def _make_planner(name: str, mode: str, checkpoint: Path | None):  # type: ignore[no-untyped-def]
+def _make_planner(name: str, mode: str, checkpoint: Path | None, pull_assist: bool = False):  # type: ignore[no-untyped-def]
+    from openheart.errors import ConfigError
     from openheart.planners import make_planner
 
     if name == "scripted":
+        if pull_assist:
+            raise ConfigError("--pull-assist applies to --planner learned only")
         return make_planner("scripted", mode=mode)
-    return make_planner(name, checkpoint=checkpoint)
+    return make_planner(name, checkpoint=checkpoint, pull_assist=pull_assist)
 
 
 def _planner(args: argparse.Namespace) -> int:
@@ -160,7 +171,7 @@ def _planner(args: argparse.Namespace) -> int:
     from openheart.services.runtime import run_service
     from openheart.transport import DEFAULT_ENDPOINT, ZenohBus
 
-    planner = _make_planner(args.planner, args.mode, args.checkpoint)
+    planner = _make_planner(args.planner, args.mode, args.checkpoint, args.pull_assist)
     keys = Keys(args.robot)
     bus = ZenohBus(_settings(args, None, (DEFAULT_ENDPOINT,)))
     return run_service(lambda: PlannerService(bus, keys, planner), bus)
@@ -176,6 +187,10 @@ def _run(args: argparse.Namespace) -> int:
         # for it to see, so the scripted planner stands or reaches. (With --attach the running
         # planner service is whatever it was started as.)
         args.planner = "learned" if args.object is not None else "scripted"
+    if args.pull_assist and args.planner == "scripted":
+        raise ConfigError("--pull-assist applies to --planner learned only")
+    if args.pull_assist and args.attach:
+        raise ConfigError("--pull-assist is set where the planner service starts; drop --attach")
     if args.video and (args.inprocess or args.attach):
         raise ConfigError("--video is recorded by the simulator that `openheart run` starts; drop --inprocess/--attach")
     if args.inprocess:
@@ -198,6 +213,7 @@ def _run(args: argparse.Namespace) -> int:
             planner=args.planner,
             planner_mode=args.mode,
             checkpoint=args.checkpoint,
+            pull_assist=args.pull_assist,
             low_level_checkpoint=args.low_level_checkpoint,
             clock=args.clock,
             start=args.start,
@@ -235,7 +251,7 @@ def _run_inprocess(args: argparse.Namespace) -> dict:  # type: ignore[type-arg]
     ep = Episode(
         SimNode(args.object),
         make_low_level(args.low_level, **kwargs),
-        _make_planner(args.planner, args.mode, args.checkpoint),
+        _make_planner(args.planner, args.mode, args.checkpoint, args.pull_assist),
     )
     ep.reset(args.seed, args.start)
     return ep.run(args.seconds).to_dict()

@@ -62,6 +62,7 @@ class StackConfig:
         low_level: controller's low level (``qp`` / ``learned`` / ``pd``).
         planner: ``scripted`` / ``learned``; planner_mode: the scripted planner's mode.
         checkpoint: the learned planner's checkpoint.
+        pull_assist: the learned planner sends its commands through :mod:`planner.pull_assist`.
         low_level_checkpoint: the learned low level's checkpoint.
         clock: ``lockstep`` / ``realtime``.
         start: start pose mode (``near`` / ``paper``).
@@ -79,6 +80,7 @@ class StackConfig:
     planner: str = "scripted"
     planner_mode: str = "handle"
     checkpoint: Path | None = None
+    pull_assist: bool = False
     low_level_checkpoint: Path | None = None
     clock: str = "lockstep"
     start: str = "near"
@@ -141,6 +143,8 @@ class Stack:
             argv += ["--planner", c.planner, "--mode", c.planner_mode]
             if c.checkpoint is not None:
                 argv += ["--checkpoint", str(c.checkpoint)]
+            if c.pull_assist:
+                argv += ["--pull-assist"]
         return argv + c.extra_args.get(service, [])
 
     def start(self) -> None:
