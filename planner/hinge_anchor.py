@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import torch
 
+from planner.anchor_options import ANCHOR_MODES
 from planner.observations import PROPRIO_GROUPS
 
 #: An estimate shorter than this [m] is read as revolute (a prismatic joint's alpha is a unit vector).
@@ -39,9 +40,6 @@ HOLD_FINGER_MIN_M = 0.02
 #: The part is taken to open once the EE has moved this far [m] out of the closed panel's plane
 #: since the grasp.
 OUTWARD_MIN_M = 0.02
-#: ``"point"``: alpha is ``hinge - EE`` (stage 26); ``"line"``: the same less its part along the
-#: hinge axis, the perpendicular from the EE to the anchored axis.
-ANCHOR_MODES = ("point", "line")
 
 
 def _yaw_rotation(heading: torch.Tensor) -> torch.Tensor:

@@ -71,6 +71,7 @@ from controllers.ideal import IdealConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.overrides import apply_overrides
+from planner.anchor_options import add_anchor_arguments
 from planner.config import save_config
 from planner.hinge_anchor import HingeAnchor
 from planner.networks import with_history_taps
@@ -909,7 +910,7 @@ def main(argv: list[str] | None = None) -> None:
         help="the student's actor sees ArtIEst's alpha carried round the hinge while its grasp holds "
         "(planner.hinge_anchor; evaluate it with openheart eval --hinge-anchor)",
     )
-    _anchor_arguments(p)
+    add_anchor_arguments(p)
     a = p.parse_args(argv)
     run(
         a.init,
@@ -942,27 +943,6 @@ def main(argv: list[str] | None = None) -> None:
         a.hinge_anchor,
         a.hinge_anchor_mode,
         a.hinge_anchor_settle_steps,
-    )
-
-
-def _anchor_arguments(p: argparse.ArgumentParser) -> None:
-    """The hinge anchor's settings (``openheart eval`` writes the same two out, so that its
-    parser does not import torch)."""
-    from planner.hinge_anchor import ANCHOR_MODES
-
-    p.add_argument(
-        "--hinge-anchor-mode",
-        choices=ANCHOR_MODES,
-        default="point",
-        help="with --hinge-anchor: point (stage 26), or line: drop the part of hinge - EE along the hinge axis",
-    )
-    p.add_argument(
-        "--hinge-anchor-settle-steps",
-        type=int,
-        default=0,
-        metavar="N",
-        help="with --hinge-anchor: a grasp holds once the gripper has been closed N steps (0: the finger-gap "
-        "test of stage 26, which misses grasps of grips thinner than 2 cm)",
     )
 
 

@@ -73,20 +73,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the learned planner carries ArtIEst's alpha round the hinge while its grasp holds and the part "
         "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
     )
-    p.add_argument(
-        "--hinge-anchor-mode",
-        choices=("point", "line"),  # planner.hinge_anchor.ANCHOR_MODES, without importing torch here
-        default="point",
-        help="with --hinge-anchor: point (stage 26), or line: drop the part of hinge - EE along the hinge axis",
-    )
-    p.add_argument(
-        "--hinge-anchor-settle-steps",
-        type=int,
-        default=0,
-        metavar="N",
-        help="with --hinge-anchor: a grasp holds once the gripper has been closed N steps (0: the finger-gap "
-        "test of stage 26, which misses grasps of grips thinner than 2 cm)",
-    )
+    from planner.anchor_options import add_anchor_arguments
+
+    add_anchor_arguments(p)
     p.add_argument(
         "--pull-assist",
         nargs="*",
