@@ -95,10 +95,16 @@ class EpisodeResult:
     #: steps whose command the planner's pull assist changed (:mod:`planner.pull_assist`);
     #: ``None``: the planner has none
     pull_assist_steps: int | None = None
+    #: ... of them, steps whose "open" it held back (``PullAssistConfig.hold_steps``).
+    pull_assist_held: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
-        extra = {} if self.pull_assist_steps is None else {"pull_assist_steps": self.pull_assist_steps}
+        extra = (
+            {}
+            if self.pull_assist_steps is None
+            else {"pull_assist_steps": self.pull_assist_steps, "pull_assist_held": self.pull_assist_held}
+        )
         return {
             "object": self.object,
             "direction": self.direction,
@@ -319,6 +325,7 @@ def run_episode(
     assist = getattr(planner, "pull_assist", None)
     if assist is not None:
         res.pull_assist_steps = int(assist.active_steps)
+        res.pull_assist_held = int(assist.held_releases)
     return res
 
 

@@ -22,7 +22,9 @@ points out of the closed panel):
   :attr:`PullAssistConfig.window_steps` steps, the lead's direction is turned toward that
   motion by :attr:`PullAssistConfig.follow_weight`: a held handle moves the way the part lets
   it, so the pull follows the part round its hinge (equilibrium-point pulling, as in Jain and
-  Kemp's door opening) without knowing the kind of joint.
+  Kemp's door opening) without knowing the kind of joint;
+* optionally (:attr:`PullAssistConfig.hold_steps`), while that motion goes on, a command to
+  let go is held back and the pull continues along the motion.
 
 It reads only what the planner observes (the robot's state and the closed object's cuboids),
 so it is deployable; it is an option (``openheart eval --pull-assist``), not part of the paper's
@@ -67,6 +69,10 @@ class PullAssistConfig:
     window_steps: steps over which the EE's recent motion is taken.
     motion_min_m: the EE must have moved this far [m] over the window for its motion to steer.
     follow_weight: weight of the motion's direction against the student's (0: lengthen only).
+    hold_steps: while a held pull moves the handle out (the EE moved ``motion_min_m`` out of the
+        panel over the window), a student command to let go is held back for up to this many
+        steps, the pull going on along the motion (0: never held back). A student on the
+        legged robot was seen letting go of a side door a quarter open while it still swung.
     """
 
     lead_min_m: float = 0.05
@@ -78,6 +84,7 @@ class PullAssistConfig:
     window_steps: int = 10
     motion_min_m: float = 0.005
     follow_weight: float = 0.5
+    hold_steps: int = 0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -92,6 +99,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist settle_steps {self.settle_steps}: >= 1")
         if self.window_steps < 1:
             raise ConfigError(f"pull assist window_steps {self.window_steps}: >= 1")
+        if self.hold_steps < 0:
+            raise ConfigError(f"pull assist hold_steps {self.hold_steps}: >= 0")
 
 
 class PullAssist:
@@ -99,6 +108,7 @@ class PullAssist:
 
     Attributes:
         active_steps: steps of the episode whose command it changed.
+        held_releases: steps of the episode whose "open" command it held back.
     """
 
     control_dt_s = 0.02
@@ -110,14 +120,19 @@ class PullAssist:
         self._recent: deque[np.ndarray] = deque(maxlen=self.config.window_steps + 1)
         self._closed_steps = 0
         self._prev_finger: float | None = None
+        self._moving_out: np.ndarray | None = None
+        self._held = 0
         self.active_steps = 0
+        self.held_releases = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
         self._normal = handle_frame(perception).normal if has_object else None
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
+        self._moving_out, self._held = None, 0
         self.active_steps = 0
+        self.held_releases = 0
 
     def ee_world(self, state: RobotState) -> np.ndarray:
         p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
@@ -126,11 +141,15 @@ class PullAssist:
     def __call__(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with its EE position changed where a held outward pull is under way."""
         cfg = self.config
+        if not cmd.gripper_close and self._moving_out is not None and self._held < cfg.hold_steps:
+            return self._hold(cmd, state)
+        self._held = 0
         finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
         speed = 0.0 if self._prev_finger is None else abs(finger - self._prev_finger) / self.control_dt_s
         self._closed_steps = self._closed_steps + 1 if cmd.gripper_close else 0
         self._prev_finger = finger
         holding = self._closed_steps > cfg.settle_steps and finger >= cfg.hold_finger_min_m and speed < cfg.settle_mps
+        self._moving_out = None
         if not holding or self._normal is None:
             self._recent.clear()
             return cmd
@@ -149,11 +168,36 @@ class PullAssist:
             u = u / float(np.linalg.norm(u))
         motion = ee - self._recent[0]
         moved = float(np.linalg.norm(motion))
-        if moved >= cfg.motion_min_m and cfg.follow_weight > 0.0:
-            m = motion / moved
-            if float(m @ self._normal) > 0.0:  # the handle comes out, as an opening part's does
+        if moved >= cfg.motion_min_m and float(motion @ self._normal) > 0.0:
+            # The handle comes out, as an opening part's does.
+            m = self._moving_out = motion / moved
+            if cfg.follow_weight > 0.0:
                 u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
                 u = u / max(float(np.linalg.norm(u)), 1e-9)
         goal = ee + max(length, cfg.lead_min_m) * u
         self.active_steps += 1
         return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+
+    def _hold(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` kept closed, its EE target ``lead_min_m`` on along the handle's motion, while
+        that motion goes on out of the panel; once it stops the student's "open" passes."""
+        cfg = self.config
+        assert self._moving_out is not None and self._normal is not None
+        ee = self.ee_world(state)
+        self._recent.append(ee)
+        motion = ee - self._recent[0]
+        moved = float(np.linalg.norm(motion))
+        if moved < cfg.motion_min_m or float(motion @ self._normal) <= 0.0:
+            self._moving_out, self._held = None, 0
+            self._closed_steps = 0
+            self._recent.clear()
+            return cmd
+        self._moving_out = motion / moved
+        self._held += 1
+        self.held_releases += 1
+        self.active_steps += 1
+        self._closed_steps += 1
+        base = np.asarray(state.base_pos_world, dtype=float)
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        goal = ee + cfg.lead_min_m * self._moving_out
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, True, cmd.seq, cmd.stamp_s)

@@ -187,3 +187,47 @@ def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: 
         main(["eval", "--pull-assist", "lead=0.1", "--objects", "1", "--episodes", "1"])
     with pytest.raises(SystemExit, match="learned only"):
         main(["eval", "--planner", "scripted", "--pull-assist", "--objects", "1", "--episodes", "1"])
+
+
+def test_a_release_is_held_back_while_the_handle_still_comes_out() -> None:
+    """hold_steps: a student letting go of a part that still swings open is kept closed, pulling
+    on along the motion, until the motion stops or hold_steps run out; 0 (default) never holds."""
+    cfg = PullAssistConfig(window_steps=3, hold_steps=4)
+    assist = PullAssist(cfg)
+    base = np.array([-0.6, -0.2, 0.33])
+    s = _held(assist, base)
+    motion = np.array([-0.6, 0.8, 0.0])
+    k = 0
+    for k in range(cfg.window_steps + 1):  # the held handle comes out and sideways
+        s = _state(base + 0.003 * k * motion)
+        assist(_command(assist, s, 0.02 * NORMAL), s)
+    for j in range(cfg.hold_steps):  # the student lets go; the motion goes on
+        s = _state(base + 0.003 * (k + 1 + j) * motion)
+        out = assist(_command(assist, s, -0.02 * NORMAL, close=False), s)
+        assert out.gripper_close
+        np.testing.assert_allclose(_lead(assist, s, out), 0.05 * motion, atol=1e-6)
+    assert assist.held_releases == cfg.hold_steps
+    s = _state(base + 0.003 * (k + 1 + cfg.hold_steps) * motion)
+    c = _command(assist, s, -0.02 * NORMAL, close=False)
+    assert assist(c, s) is c  # hold_steps spent: the release passes
+    # The motion stops: the release passes at once.
+    s = _held(assist, base)
+    for k in range(cfg.window_steps + 1):
+        s = _state(base + 0.003 * k * motion)
+        assist(_command(assist, s, 0.02 * NORMAL), s)
+    for _ in range(cfg.window_steps + 1):
+        c = _command(assist, s, -0.02 * NORMAL, close=False)  # still, at the last position
+        out = assist(c, s)
+        if out is c:
+            break
+    assert out is c and assist.held_releases < cfg.window_steps + 1
+    # The default never holds back.
+    default = PullAssist(PullAssistConfig(window_steps=3))
+    s = _held(default, base)
+    for k in range(4):
+        s = _state(base + 0.003 * k * motion)
+        default(_command(default, s, 0.02 * NORMAL), s)
+    c = _command(default, _state(base + 0.012 * motion), -0.02 * NORMAL, close=False)
+    assert default(c, _state(base + 0.012 * motion)) is c
+    with pytest.raises(ConfigError, match="hold_steps"):
+        PullAssistConfig(hold_steps=-1)
