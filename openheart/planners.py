@@ -22,7 +22,8 @@ def make_planner(name: str, **kwargs: object) -> Planner:
         name: ``scripted`` or ``learned``.
         kwargs: ``scripted``: ``mode`` (``stand`` / ``reach`` / ``handle``), ``config``;
             ``learned``: ``checkpoint`` (path; the committed one by default), ``deterministic``,
-            ``pull_assist`` (``True``: send its commands through :mod:`planner.pull_assist`).
+            ``pull_assist`` (send its commands through :mod:`planner.pull_assist`; default ``True``,
+            ``False``: the actor's commands as they are).
     """
     if name == "scripted":
         from planner.scripted import ScriptedPlanner
@@ -36,7 +37,7 @@ def make_planner(name: str, **kwargs: object) -> Planner:
                 f"the learned planner is not available in this installation ({e}); use --planner scripted"
             ) from e
         checkpoint = kwargs.pop("checkpoint", None) or DEFAULT_CHECKPOINT
-        assist = bool(kwargs.pop("pull_assist", False))
+        assist = bool(kwargs.pop("pull_assist", True))
         path = Path(str(checkpoint))
         if not path.is_file():
             raise CheckpointError(f"planner checkpoint not found: {path}; train one with `openheart train`")

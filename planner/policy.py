@@ -116,7 +116,8 @@ class LearnedPlanner:
         #: Draws of a stochastic planner, reseeded by every :meth:`reset`.
         self._generator = torch.Generator().manual_seed(0)
         #: A filter on the sent EE command while a grasp pulls (:mod:`planner.pull_assist`);
-        #: ``None``: the actor's command as it is.
+        #: ``None`` (here, the actor alone): the actor's command as it is. The planner the CLIs
+        #: and :func:`openheart.planners.make_planner` build carries one unless asked not to.
         self.pull_assist: PullAssist | None = None
 
     @classmethod

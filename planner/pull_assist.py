@@ -23,12 +23,16 @@ points out of the closed panel):
   motion by :attr:`PullAssistConfig.follow_weight`: a held handle moves the way the part lets
   it, so the pull follows the part round its hinge (equilibrium-point pulling, as in Jain and
   Kemp's door opening) without knowing the kind of joint;
-* optionally (:attr:`PullAssistConfig.hold_steps`), while that motion goes on, a command to
-  let go is held back and the pull continues along the motion.
+* while that motion goes on, a command to let go is held back for up to
+  :attr:`PullAssistConfig.hold_steps` steps (3 s) and the pull continues along the motion: the
+  student lets go of parts that still swing open.
 
 It reads only what the planner observes (the robot's state and the closed object's cuboids),
-so it is deployable; it is an option (``openheart eval --pull-assist``), not part of the paper's
-method, and the planner's observation still records the student's own action.
+so it is deployable. It is not part of the paper's method; the learned planner runs it by
+default (:func:`openheart.planners.make_planner`, ``openheart eval``, ``openheart run``; off
+with ``--no-pull-assist``), because with it the committed checkpoint opens more of the test
+objects on the legged robot (docs/planner.md, "Stage 28" and "Stage 29"). The planner's
+observation still records the student's own action.
 """
 
 from __future__ import annotations
@@ -72,7 +76,8 @@ class PullAssistConfig:
     hold_steps: while a held pull moves the handle out (the EE moved ``motion_min_m`` out of the
         panel over the window), a student command to let go is held back for up to this many
         steps, the pull going on along the motion (0: never held back). A student on the
-        legged robot was seen letting go of a side door a quarter open while it still swung.
+        legged robot was seen letting go of a side door a quarter open while it still swung
+        (docs/planner.md, "Stage 29").
     """
 
     lead_min_m: float = 0.05
@@ -84,7 +89,7 @@ class PullAssistConfig:
     window_steps: int = 10
     motion_min_m: float = 0.005
     follow_weight: float = 0.5
-    hold_steps: int = 0
+    hold_steps: int = 150
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:

@@ -82,7 +82,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=None,
         metavar="FIELD=VALUE",
         help="the learned planner lengthens its EE lead while a grasp pulls and turns it toward the way the "
-        "handle moves (planner.pull_assist; deployable); optional PullAssistConfig overrides, e.g. follow_weight=0",
+        "handle moves (planner.pull_assist; deployable; on by default for --planner learned); optional "
+        "PullAssistConfig overrides, e.g. follow_weight=0",
+    )
+    p.add_argument(
+        "--no-pull-assist",
+        action="store_true",
+        help="the learned planner's actor alone, without planner.pull_assist",
     )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
@@ -147,6 +153,7 @@ def _eval(args: argparse.Namespace) -> int:
             or args.oracle_alpha
             or args.hinge_anchor
             or args.pull_assist is not None
+            or args.no_pull_assist
         ):
             raise SystemExit(
                 "--checkpoint, --stochastic, --oracle-alpha, --hinge-anchor and --pull-assist apply to "
@@ -193,14 +200,16 @@ def _eval(args: argparse.Namespace) -> int:
         kind = (
             OracleAlphaPlanner if args.oracle_alpha else HingeAnchoredPlanner if args.hinge_anchor else LearnedPlanner
         )
+        if args.no_pull_assist and args.pull_assist is not None:
+            raise SystemExit("--pull-assist and --no-pull-assist: choose one")
         assist = None
-        if args.pull_assist is not None:
+        if not args.no_pull_assist:
             from openheart.errors import ConfigError
             from openheart.overrides import apply_overrides
             from planner.pull_assist import PullAssistConfig
 
             try:
-                assist = apply_overrides(PullAssistConfig(), args.pull_assist, "pull assist")
+                assist = apply_overrides(PullAssistConfig(), args.pull_assist or [], "pull assist")
             except ConfigError as e:
                 raise SystemExit(str(e)) from e
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
@@ -216,10 +225,9 @@ def _eval(args: argparse.Namespace) -> int:
         if args.hinge_anchor:
             out["hinge_anchor"] = True
             out["hinge_anchor_mode"], out["hinge_anchor_settle_steps"] = anchor
-        if assist is not None:
-            from dataclasses import asdict
+        from dataclasses import asdict
 
-            out["pull_assist"] = asdict(assist)
+        out["pull_assist"] = False if assist is None else asdict(assist)
         if args.oracle_alpha:
             out["oracle_alpha"] = True
             out["oracle_alpha_error_deg"] = args.oracle_alpha_error_deg

@@ -22,7 +22,7 @@ log = logging.getLogger(__name__)
 
 PULL_ASSIST_HELP = (
     "the learned planner lengthens a held pull's EE lead and turns it toward the way the handle moves "
-    "(planner.pull_assist; off by default)"
+    "(planner.pull_assist; on by default for --planner learned; --no-pull-assist: the actor's commands as they are)"
 )
 
 
@@ -83,7 +83,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--planner", choices=PLANNERS, default="scripted")
     p.add_argument("--mode", choices=("stand", "reach", "handle"), default="handle", help="scripted planner's mode")
     p.add_argument("--checkpoint", type=Path, default=None, help="learned planner's checkpoint")
-    p.add_argument("--pull-assist", action="store_true", help=PULL_ASSIST_HELP)
+    p.add_argument("--pull-assist", action=argparse.BooleanOptionalAction, default=None, help=PULL_ASSIST_HELP)
     _add_common(p)
     p.set_defaults(handler=_planner)
 
@@ -103,7 +103,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     r.add_argument("--mode", choices=("stand", "reach", "handle"), default="handle", help="scripted planner's mode")
     r.add_argument("--checkpoint", type=Path, default=None, help="learned planner's checkpoint")
-    r.add_argument("--pull-assist", action="store_true", help=PULL_ASSIST_HELP)
+    r.add_argument("--pull-assist", action=argparse.BooleanOptionalAction, default=None, help=PULL_ASSIST_HELP)
     r.add_argument("--out", type=Path, default=None, help="write summary.json (and logs/, video.mp4) here")
     r.add_argument("--video", action="store_true", help="record an MP4 (needs --out)")
     r.add_argument("--inprocess", action="store_true", help="run the same episode in this process, without Zenoh")
@@ -154,15 +154,25 @@ def _controller(args: argparse.Namespace) -> int:
     return run_service(lambda: ControllerService(bus, keys, low_level, fresh_low_level, args.command_timeout), bus)
 
 
-def _make_planner(name: str, mode: str, checkpoint: Path | None, pull_assist: bool = False):  # type: ignore[no-untyped-def]
+def _pull_assist(name: str, pull_assist: bool | None) -> bool:
+    """Whether the planner ``name`` gets the pull assist: on for the learned planner unless
+    ``--no-pull-assist``; asked for the scripted planner, an error."""
     from openheart.errors import ConfigError
-    from openheart.planners import make_planner
 
     if name == "scripted":
         if pull_assist:
             raise ConfigError("--pull-assist applies to --planner learned only")
+        return False
+    return pull_assist is not False
+
+
+def _make_planner(name: str, mode: str, checkpoint: Path | None, pull_assist: bool | None = None):  # type: ignore[no-untyped-def]
+    from openheart.planners import make_planner
+
+    if name == "scripted":
+        _pull_assist(name, pull_assist)
         return make_planner("scripted", mode=mode)
-    return make_planner(name, checkpoint=checkpoint, pull_assist=pull_assist)
+    return make_planner(name, checkpoint=checkpoint, pull_assist=_pull_assist(name, pull_assist))
 
 
 def _planner(args: argparse.Namespace) -> int:
@@ -187,10 +197,10 @@ def _run(args: argparse.Namespace) -> int:
         # for it to see, so the scripted planner stands or reaches. (With --attach the running
         # planner service is whatever it was started as.)
         args.planner = "learned" if args.object is not None else "scripted"
-    if args.pull_assist and args.planner == "scripted":
-        raise ConfigError("--pull-assist applies to --planner learned only")
-    if args.pull_assist and args.attach:
+    if args.pull_assist is not None and args.attach:
         raise ConfigError("--pull-assist is set where the planner service starts; drop --attach")
+    if not args.attach:
+        args.pull_assist = _pull_assist(args.planner, args.pull_assist)
     if args.video and (args.inprocess or args.attach):
         raise ConfigError("--video is recorded by the simulator that `openheart run` starts; drop --inprocess/--attach")
     if args.inprocess:

@@ -62,7 +62,8 @@ class StackConfig:
         low_level: controller's low level (``qp`` / ``learned`` / ``pd``).
         planner: ``scripted`` / ``learned``; planner_mode: the scripted planner's mode.
         checkpoint: the learned planner's checkpoint.
-        pull_assist: the learned planner sends its commands through :mod:`planner.pull_assist`.
+        pull_assist: the learned planner sends its commands through :mod:`planner.pull_assist`
+            (its default; ``False``: the actor's commands as they are).
         low_level_checkpoint: the learned low level's checkpoint.
         clock: ``lockstep`` / ``realtime``.
         start: start pose mode (``near`` / ``paper``).
@@ -80,7 +81,7 @@ class StackConfig:
     planner: str = "scripted"
     planner_mode: str = "handle"
     checkpoint: Path | None = None
-    pull_assist: bool = False
+    pull_assist: bool = True
     low_level_checkpoint: Path | None = None
     clock: str = "lockstep"
     start: str = "near"
@@ -143,8 +144,8 @@ class Stack:
             argv += ["--planner", c.planner, "--mode", c.planner_mode]
             if c.checkpoint is not None:
                 argv += ["--checkpoint", str(c.checkpoint)]
-            if c.pull_assist:
-                argv += ["--pull-assist"]
+            if c.planner == "learned" and not c.pull_assist:
+                argv += ["--no-pull-assist"]
         return argv + c.extra_args.get(service, [])
 
     def start(self) -> None:

@@ -3,6 +3,7 @@ toward the way the handle moves."""
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -187,11 +188,15 @@ def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: 
         main(["eval", "--pull-assist", "lead=0.1", "--objects", "1", "--episodes", "1"])
     with pytest.raises(SystemExit, match="learned only"):
         main(["eval", "--planner", "scripted", "--pull-assist", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="learned only"):
+        main(["eval", "--planner", "scripted", "--no-pull-assist", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="choose one"):
+        main(["eval", "--pull-assist", "--no-pull-assist", "--objects", "1", "--episodes", "1"])
 
 
 def test_a_release_is_held_back_while_the_handle_still_comes_out() -> None:
     """hold_steps: a student letting go of a part that still swings open is kept closed, pulling
-    on along the motion, until the motion stops or hold_steps run out; 0 (default) never holds."""
+    on along the motion, until the motion stops or hold_steps run out; 0 never holds."""
     cfg = PullAssistConfig(window_steps=3, hold_steps=4)
     assist = PullAssist(cfg)
     base = np.array([-0.6, -0.2, 0.33])
@@ -221,13 +226,31 @@ def test_a_release_is_held_back_while_the_handle_still_comes_out() -> None:
         if out is c:
             break
     assert out is c and assist.held_releases < cfg.window_steps + 1
-    # The default never holds back.
-    default = PullAssist(PullAssistConfig(window_steps=3))
-    s = _held(default, base)
+    # hold_steps=0 never holds back.
+    assert PullAssistConfig().hold_steps == 150
+    never = PullAssist(PullAssistConfig(window_steps=3, hold_steps=0))
+    s = _held(never, base)
     for k in range(4):
         s = _state(base + 0.003 * k * motion)
-        default(_command(default, s, 0.02 * NORMAL), s)
-    c = _command(default, _state(base + 0.012 * motion), -0.02 * NORMAL, close=False)
-    assert default(c, _state(base + 0.012 * motion)) is c
+        never(_command(never, s, 0.02 * NORMAL), s)
+    c = _command(never, _state(base + 0.012 * motion), -0.02 * NORMAL, close=False)
+    assert never(c, _state(base + 0.012 * motion)) is c
     with pytest.raises(ConfigError, match="hold_steps"):
         PullAssistConfig(hold_steps=-1)
+
+
+def test_the_eval_runs_the_assist_by_default(capsys: pytest.CaptureFixture[str]) -> None:
+    """``openheart eval`` of the learned planner carries the assist unless --no-pull-assist, and
+    its report says which (the config, or false)."""
+    import json
+
+    from openheart.cli import main
+
+    args = ["eval", "--low-level", "ideal", "--split", "train", "--objects", "1", "--episodes", "1", "--json"]
+    assert main(args) == 0
+    on = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert on["pull_assist"] == dataclasses.asdict(PullAssistConfig())
+    assert "pull_assist_steps" in on["per_episode"][0]
+    assert main([*args, "--no-pull-assist"]) == 0
+    off = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
+    assert off["pull_assist"] is False and "pull_assist_steps" not in off["per_episode"][0]
