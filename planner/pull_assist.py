@@ -78,6 +78,9 @@ class PullAssistConfig:
         steps, the pull going on along the motion (0: never held back). A student on the
         legged robot was seen letting go of a side door a quarter open while it still swung
         (docs/planner.md, "Stage 29").
+    speed_max_mps: while the EE moves faster than this over the window [m/s], the lead is
+        shortened in proportion, so a part that swings open fast is not flung out of a loose
+        grip (0: never).
     """
 
     lead_min_m: float = 0.05
@@ -90,6 +93,7 @@ class PullAssistConfig:
     motion_min_m: float = 0.005
     follow_weight: float = 0.5
     hold_steps: int = 150
+    speed_max_mps: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -106,6 +110,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist window_steps {self.window_steps}: >= 1")
         if self.hold_steps < 0:
             raise ConfigError(f"pull assist hold_steps {self.hold_steps}: >= 0")
+        if self.speed_max_mps < 0.0:
+            raise ConfigError(f"pull assist speed_max_mps {self.speed_max_mps}: >= 0")
 
 
 class PullAssist:
@@ -179,7 +185,11 @@ class PullAssist:
             if cfg.follow_weight > 0.0:
                 u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
                 u = u / max(float(np.linalg.norm(u)), 1e-9)
-        goal = ee + max(length, cfg.lead_min_m) * u
+        reach = max(length, cfg.lead_min_m)
+        speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
+        if cfg.speed_max_mps > 0.0 and speed > cfg.speed_max_mps:
+            reach *= cfg.speed_max_mps / speed
+        goal = ee + reach * u
         self.active_steps += 1
         return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
 

@@ -254,3 +254,19 @@ def test_the_eval_runs_the_assist_by_default(capsys: pytest.CaptureFixture[str])
     assert main([*args, "--no-pull-assist"]) == 0
     off = json.loads(capsys.readouterr().out.strip().splitlines()[-1])
     assert off["pull_assist"] is False and "pull_assist_steps" not in off["per_episode"][0]
+
+
+def test_a_fast_swing_shortens_the_lead() -> None:
+    """speed_max_mps: an EE moving faster than this shortens the lead in proportion; 0 (default)
+    never does."""
+    base = np.array([-0.6, -0.2, 0.33])
+    for cap, want in ((0.25, 0.025), (0.0, 0.05)):
+        cfg = PullAssistConfig(window_steps=4, speed_max_mps=cap, follow_weight=0.0)
+        assist = PullAssist(cfg)
+        s = _held(assist, base)
+        for k in range(cfg.window_steps + 1):  # 1 cm a step: 0.5 m/s straight out
+            s = _state(base + 0.01 * k * NORMAL)
+            out = assist(_command(assist, s, 0.01 * NORMAL), s)
+        np.testing.assert_allclose(_lead(assist, s, out), want * NORMAL, atol=1e-9)
+    with pytest.raises(ConfigError, match="speed_max_mps"):
+        PullAssistConfig(speed_max_mps=-1.0)
