@@ -165,7 +165,7 @@ class PullAssist:
             self._recent.clear()
             return cmd
         ee = self.ee_world(state)
-        self._recent.append(ee)
+        m, moved = self._motion_out(ee)
         base = np.asarray(state.base_pos_world, dtype=float)
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
@@ -177,37 +177,43 @@ class PullAssist:
         if out < cfg.outward_floor:
             u = u + (cfg.outward_floor - out) * self._normal
             u = u / float(np.linalg.norm(u))
-        motion = ee - self._recent[0]
-        moved = float(np.linalg.norm(motion))
-        if moved >= cfg.motion_min_m and float(motion @ self._normal) > 0.0:
-            # The handle comes out, as an opening part's does.
-            m = self._moving_out = motion / moved
+        if m is not None:
+            self._moving_out = m
             if cfg.follow_weight > 0.0:
                 u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
                 u = u / max(float(np.linalg.norm(u)), 1e-9)
         reach = max(length, cfg.lead_min_m)
-        speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
-        if cfg.speed_max_mps > 0.0 and speed > cfg.speed_max_mps:
-            reach *= cfg.speed_max_mps / speed
+        ee_speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
+        if cfg.speed_max_mps > 0.0 and ee_speed > cfg.speed_max_mps:
+            reach *= cfg.speed_max_mps / ee_speed
         goal = ee + reach * u
         self.active_steps += 1
         return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+
+    def _motion_out(self, ee: np.ndarray) -> tuple[np.ndarray | None, float]:
+        """Record ``ee``; the unit direction of its motion over the window where that is at
+        least ``motion_min_m`` and out of the closed panel (the handle comes out, as an opening
+        part's does), else ``None``; and the distance moved [m]."""
+        assert self._normal is not None
+        self._recent.append(ee)
+        motion = ee - self._recent[0]
+        moved = float(np.linalg.norm(motion))
+        if moved >= self.config.motion_min_m and float(motion @ self._normal) > 0.0:
+            return motion / moved, moved
+        return None, moved
 
     def _hold(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` kept closed, its EE target ``lead_min_m`` on along the handle's motion, while
         that motion goes on out of the panel; once it stops the student's "open" passes."""
         cfg = self.config
-        assert self._moving_out is not None and self._normal is not None
         ee = self.ee_world(state)
-        self._recent.append(ee)
-        motion = ee - self._recent[0]
-        moved = float(np.linalg.norm(motion))
-        if moved < cfg.motion_min_m or float(motion @ self._normal) <= 0.0:
+        m, _ = self._motion_out(ee)
+        if m is None:
             self._moving_out, self._held = None, 0
             self._closed_steps = 0
             self._recent.clear()
             return cmd
-        self._moving_out = motion / moved
+        self._moving_out = m
         self._held += 1
         self.held_releases += 1
         self.active_steps += 1

@@ -169,10 +169,10 @@ def _pull_assist(name: str, pull_assist: bool | None) -> bool:
 def _make_planner(name: str, mode: str, checkpoint: Path | None, pull_assist: bool | None = None):  # type: ignore[no-untyped-def]
     from openheart.planners import make_planner
 
+    assist = _pull_assist(name, pull_assist)
     if name == "scripted":
-        _pull_assist(name, pull_assist)
         return make_planner("scripted", mode=mode)
-    return make_planner(name, checkpoint=checkpoint, pull_assist=_pull_assist(name, pull_assist))
+    return make_planner(name, checkpoint=checkpoint, pull_assist=assist)
 
 
 def _planner(args: argparse.Namespace) -> int:
