@@ -21,7 +21,12 @@ also gives how often the actor's base command, and the label's, would make the l
 
 ``--low-level qp`` traces on the legged robot under the whole-body QP (the actor's base command
 held in the QP's range, as ``openheart eval`` holds it), so an episode there is the eval's
-episode of the same seed; ``--objects all`` traces every object of the split.
+episode of the same seed; ``--objects all`` traces every object of the split. As in the eval, the
+actor's commands go through :mod:`planner.pull_assist` (``--pull-assist FIELD=VALUE ...`` to
+change its settings, ``--no-pull-assist`` for the actor alone, as the traces before "Stage 29"
+ran): the leads and gripper commands traced are the ones sent, and each trace counts the steps
+the assist changed (``pull_assist_steps``) and the releases it held back (``pull_assist_held``),
+per step too with ``--every``.
 """
 
 from __future__ import annotations
@@ -39,9 +44,11 @@ from controllers.gait import GaitConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.rotations import rot_z, yaw_of_quat
+from planner.assist_options import add_pull_assist_arguments, pull_assist_from_args
 from planner.imitation import TEACHERS, DaggerPlanner
 from planner.observations import action_to_command
 from planner.policy import LearnedPlanner
+from planner.pull_assist import PullAssist, PullAssistConfig
 from planner.teacher import FeedbackTeacher, Privileged
 from robots import spec
 
@@ -55,6 +62,8 @@ FEEDBACK_TEACHERS = tuple(t for t in TEACHERS if t.startswith("feedback"))
 trots = GaitConfig().trots
 #: The outcome classes of :func:`classify`, in order.
 OUTCOMES = ("opened", "never_closed", "closed_no_pull", "hooked", "grasped_short")
+#: The pull assist's settings a trace runs with unless told otherwise: the eval's.
+DEFAULT_ASSIST = PullAssistConfig()
 
 
 @dataclass
@@ -83,6 +92,10 @@ class Trace:
     #: trot (:func:`trots`): the actor's, and the teacher's label's.
     trot_by_mode: dict[str, float] | None = None
     label_trot_by_mode: dict[str, float] | None = None
+    #: Steps whose command :mod:`planner.pull_assist` changed, and releases it held back (``None``:
+    #: traced without the assist).
+    pull_assist_steps: int | None = None
+    pull_assist_held: int | None = None
 
 
 class Step(NamedTuple):
@@ -100,6 +113,7 @@ class Step(NamedTuple):
     label_lead_along_m: float  # the teacher's label's EE target less the measured EE, along it
     trot: bool = False  # the actor's base command would make the legged robot trot
     label_trot: bool = False  # the label's would
+    assist: str = ""  # what the pull assist did to the command: "" nothing, "pull", "hold"
 
 
 class TracingPlanner(DaggerPlanner):
@@ -120,7 +134,12 @@ class TracingPlanner(DaggerPlanner):
         self._priv = priv
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        assist = self.student.pull_assist
+        before = (assist.active_steps, assist.held_releases) if assist is not None else (0, 0)
         cmd = super().act(state, perception)
+        did = ""
+        if assist is not None:
+            did = "hold" if assist.held_releases > before[1] else "pull" if assist.active_steps > before[0] else ""
         teacher = self.expert
         if self._priv is not None and isinstance(teacher, FeedbackTeacher):
             ee = teacher.ee_world(state)
@@ -151,6 +170,7 @@ class TracingPlanner(DaggerPlanner):
                     label_along,
                     trots(cmd.base_vel),
                     trots(label_base),
+                    did,
                 )
             )
         return cmd
@@ -158,7 +178,8 @@ class TracingPlanner(DaggerPlanner):
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
     """One traced step for the ``steps`` list: its time, the teacher's mode, both gripper
-    commands, and the actor's and the label's EE lead along the true opening direction."""
+    commands (the sent one, after the pull assist), the actor's and the label's EE lead along the
+    true opening direction, and what the pull assist did (``""``, ``"pull"``, ``"hold"``)."""
     return {
         "t_s": round(k * dt_s, 2),
         "mode": r.mode,
@@ -167,6 +188,7 @@ def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
         "ee_to_handle_m": round(r.ee_to_handle_m, 4),
         "lead_along_m": round(r.lead_along_m, 4),
         "label_lead_along_m": round(r.label_lead_along_m, 4),
+        "assist": r.assist,
     }
 
 
@@ -179,13 +201,15 @@ def trace(
     teacher: str = "feedback",
     every: int = 0,
     low_level: str = "ideal",
+    pull_assist: PullAssistConfig | None = DEFAULT_ASSIST,
 ) -> list[Trace]:
     """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object (``["all"]``:
     every object of ``split``), shadowed by ``teacher`` (a feedback teacher of
     :data:`planner.imitation.TEACHERS`), on ``low_level`` (``ideal``: the tracker; ``qp``: the
     legged robot under the whole-body QP, the actor's base command held in the QP's range as
     ``openheart eval`` holds it); with ``every`` N > 0, each trace also lists every N-th step
-    (:func:`step_row`)."""
+    (:func:`step_row`). The actor's commands go through :mod:`planner.pull_assist` with settings
+    ``pull_assist`` (the eval's default; ``None``: the actor alone)."""
     if every < 0:
         raise ConfigError(f"--every {every}: a step count >= 0")
     from openheart.evaluation import episode_seed, run_episode
@@ -204,7 +228,10 @@ def trace(
     from planner.policy import QP_BASE_VEL_LIMIT
 
     limit = QP_BASE_VEL_LIMIT if low_level == "qp" else None
-    planner = TracingPlanner(LearnedPlanner.from_checkpoint(checkpoint, base_vel_limit=limit), teacher)
+    student = LearnedPlanner.from_checkpoint(checkpoint, base_vel_limit=limit)
+    if pull_assist is not None:
+        student.pull_assist = PullAssist(pull_assist)
+    planner = TracingPlanner(student, teacher)
     out: list[Trace] = []
     for name in objects:
         i, obj = catalogue[name]
@@ -240,6 +267,8 @@ def trace(
                     [step_row(k, rows[k], planner.control_dt_s) for k in range(0, len(rows), every)] if every else None,
                     {m: round(float(np.mean([a for a, _ in v])), 3) for m, v in trot.items()},
                     {m: round(float(np.mean([b for _, b in v])), 3) for m, v in trot.items()},
+                    student.pull_assist.active_steps if student.pull_assist is not None else None,
+                    student.pull_assist.held_releases if student.pull_assist is not None else None,
                 )
             )
     return out
@@ -302,8 +331,10 @@ def main(argv: list[str] | None = None) -> None:
         metavar="N",
         help="also list every N-th step: mode, gripper commands, the actor's and the label's EE lead along the opening",
     )
+    add_pull_assist_arguments(p)
     a = p.parse_args(argv)
-    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level)
+    assist = pull_assist_from_args(a)
+    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level, assist)
     for t in traces:
         print(json.dumps({**asdict(t), "outcome": classify(t)}))
     if a.summary:

@@ -74,22 +74,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
     )
     from planner.anchor_options import add_anchor_arguments
+    from planner.assist_options import add_pull_assist_arguments
 
     add_anchor_arguments(p)
-    p.add_argument(
-        "--pull-assist",
-        nargs="*",
-        default=None,
-        metavar="FIELD=VALUE",
-        help="the learned planner lengthens its EE lead while a grasp pulls and turns it toward the way the "
-        "handle moves (planner.pull_assist; deployable; on by default for --planner learned); optional "
-        "PullAssistConfig overrides, e.g. follow_weight=0",
-    )
-    p.add_argument(
-        "--no-pull-assist",
-        action="store_true",
-        help="the learned planner's actor alone, without planner.pull_assist",
-    )
+    add_pull_assist_arguments(p)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--workers", type=int, default=1, help="episodes run in this many processes (same results)")
     p.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -200,18 +188,9 @@ def _eval(args: argparse.Namespace) -> int:
         kind = (
             OracleAlphaPlanner if args.oracle_alpha else HingeAnchoredPlanner if args.hinge_anchor else LearnedPlanner
         )
-        if args.no_pull_assist and args.pull_assist is not None:
-            raise SystemExit("--pull-assist and --no-pull-assist: choose one")
-        assist = None
-        if not args.no_pull_assist:
-            from openheart.errors import ConfigError
-            from openheart.overrides import apply_overrides
-            from planner.pull_assist import PullAssistConfig
+        from planner.assist_options import pull_assist_from_args
 
-            try:
-                assist = apply_overrides(PullAssistConfig(), args.pull_assist or [], "pull assist")
-            except ConfigError as e:
-                raise SystemExit(str(e)) from e
+        assist = pull_assist_from_args(args)
         load = partial(kind.from_checkpoint, ckpt, deterministic=deterministic, base_vel_limit=limit, envelope=envelope)
         make = partial(
             _configured_planner,

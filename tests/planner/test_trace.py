@@ -38,6 +38,35 @@ def test_a_traced_episode_accounts_for_every_step() -> None:
         assert t.pull_segments == 0 and t.pull_lead_m is None and t.pull_alignment is None
 
 
+def test_the_pull_assist_runs_as_in_the_eval_and_each_step_says_what_it_did() -> None:
+    """By default the trace's actor sends its commands through the pull assist, as the eval's
+    does; every changed step is marked in the step list, and their count is the trace's."""
+    (t,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1, every=1)
+    assert t.steps is not None and len(t.steps) == 750
+    assert t.pull_assist_steps is not None and t.pull_assist_held is not None
+    marked = [r["assist"] for r in t.steps]
+    assert set(marked) <= {"", "pull", "hold"}
+    assert sum(m != "" for m in marked) == t.pull_assist_steps > 0  # this pull is assisted
+    assert sum(m == "hold" for m in marked) == t.pull_assist_held
+    for r in t.steps:
+        if r["assist"] == "hold":  # a held release is sent closed
+            assert r["close"]
+    (bare,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1, pull_assist=None, every=1)
+    assert bare.pull_assist_steps is None and bare.pull_assist_held is None
+    assert bare.steps is not None and {r["assist"] for r in bare.steps} == {""}
+
+
+def test_cli_pull_assist_flags(capsys: pytest.CaptureFixture[str]) -> None:
+    import json
+
+    main([str(CKPT), "--objects", "train_13_drawer_handle", "--no-pull-assist"])
+    assert json.loads(capsys.readouterr().out)["pull_assist_steps"] is None
+    with pytest.raises(SystemExit, match="choose one"):
+        main([str(CKPT), "--objects", "train_13_drawer_handle", "--no-pull-assist", "--pull-assist"])
+    with pytest.raises(SystemExit, match="lead_min_m"):
+        main([str(CKPT), "--objects", "train_13_drawer_handle", "--pull-assist", "lead_min_m=2"])
+
+
 def test_every_nth_step_is_listed_with_both_leads() -> None:
     (t,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1, every=100)
     assert t.steps is not None
@@ -98,9 +127,9 @@ def test_trot_threshold_is_the_gaits() -> None:
 
 
 def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
-    """On ``qp`` the traced actor is the one ``openheart eval`` runs: the same seed as the
-    committed report's episode 0 on this object, and the same opening as that episode run here
-    as the eval runs it. (The committed figures themselves reproduce episode by episode on the
+    """On ``qp`` the traced actor is the one ``openheart eval`` runs (its pull assist included):
+    the same seed as the committed report's episode 0 on this object, and the same opening as
+    that episode run here as the eval runs it. (The committed figures themselves reproduce episode by episode on the
     CPU they were made on; on another, the legged robot's episodes can part ways, since its
     floating-point sums need not round alike.)"""
     import json
@@ -108,14 +137,18 @@ def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
     from openheart.evaluation import episode_seed, run_episode
     from planner.articulated import list_objects
     from planner.policy import QP_BASE_VEL_LIMIT, LearnedPlanner
+    from planner.pull_assist import PullAssist
 
     report = json.loads((CKPT.parent / "eval_qp_test.json").read_text())
     row = next(r for r in report["per_episode"] if r["object"] == "test_12_drawer_bar" and r["episode"] == 0)
     k, obj = next((i, o) for i, o in enumerate(list_objects("test")) if o.name == "test_12_drawer_bar")
     seed = episode_seed(report["config"]["seed"], k, 0)
-    evald = run_episode(obj, LearnedPlanner.from_checkpoint(CKPT, base_vel_limit=QP_BASE_VEL_LIMIT), "qp", seed)
+    evaluated = LearnedPlanner.from_checkpoint(CKPT, base_vel_limit=QP_BASE_VEL_LIMIT)
+    evaluated.pull_assist = PullAssist()
+    evald = run_episode(obj, evaluated, "qp", seed)
     (t,) = trace(CKPT, ["test_12_drawer_bar"], episodes=1, split="test", low_level="qp")
     assert t.seed == seed == row["seed"] and t.open_fraction == pytest.approx(evald.open_fraction, abs=2e-3)
+    assert t.pull_assist_steps == evald.pull_assist_steps and t.pull_assist_held == evald.pull_assist_held
     assert t.trot_by_mode is not None and set(t.trot_by_mode) == set(t.modes)
     assert t.trot_by_mode["walk"] > 0.5  # the approach walks
     with pytest.raises(ConfigError, match="--low-level 'pd'"):
