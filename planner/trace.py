@@ -114,6 +114,7 @@ class Step(NamedTuple):
     trot: bool = False  # the actor's base command would make the legged robot trot
     label_trot: bool = False  # the label's would
     assist: str = ""  # what the pull assist did to the command: "" nothing, "pull", "hold"
+    handle_moved_m: float = 0.0  # the handle centre's distance from where it was at the episode's start
 
 
 class TracingPlanner(DaggerPlanner):
@@ -124,14 +125,17 @@ class TracingPlanner(DaggerPlanner):
         super().__init__(student, beta=0.0, teacher=teacher)
         self.rows: list[Step] = []
         self._priv: Privileged | None = None
+        self._handle_start: np.ndarray | None = None
 
     def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
         super().reset(state, perception, seed)
-        self.rows, self._priv = [], None
+        self.rows, self._priv, self._handle_start = [], None, None
 
     def see_privileged(self, priv: Privileged) -> None:
         super().see_privileged(priv)
         self._priv = priv
+        if self._handle_start is None:
+            self._handle_start = np.array(priv.handle_centre, dtype=float)
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         assist = self.student.pull_assist
@@ -156,6 +160,8 @@ class TracingPlanner(DaggerPlanner):
             on = self._priv.on_handle
             along, label_along = float(lead @ u), float(label_lead @ u)
             label_base = action_to_command(self.labels[-1]).base_vel
+            start = self._handle_start if self._handle_start is not None else self._priv.handle_centre
+            moved = float(np.linalg.norm(np.asarray(self._priv.handle_centre) - start))
             self.rows.append(
                 Step(
                     teacher.mode,
@@ -171,6 +177,7 @@ class TracingPlanner(DaggerPlanner):
                     trots(cmd.base_vel),
                     trots(label_base),
                     did,
+                    moved,
                 )
             )
         return cmd
@@ -179,7 +186,8 @@ class TracingPlanner(DaggerPlanner):
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
     """One traced step for the ``steps`` list: its time, the teacher's mode, both gripper
     commands (the sent one, after the pull assist), the actor's and the label's EE lead along the
-    true opening direction, and what the pull assist did (``""``, ``"pull"``, ``"hold"``)."""
+    true opening direction, what the pull assist did (``""``, ``"pull"``, ``"hold"``), and how far
+    the handle has moved since the episode's start."""
     return {
         "t_s": round(k * dt_s, 2),
         "mode": r.mode,
@@ -189,6 +197,7 @@ def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
         "lead_along_m": round(r.lead_along_m, 4),
         "label_lead_along_m": round(r.label_lead_along_m, 4),
         "assist": r.assist,
+        "handle_moved_m": round(r.handle_moved_m, 4),
     }
 
 
