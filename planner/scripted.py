@@ -80,11 +80,13 @@ class HandleFrame:
         centre: (3,) handle cuboid centre [m].
         normal: (3,) unit panel normal, pointing out of the panel toward the robot.
         long_axis: (3,) unit direction of the handle's longer side (vertical for a knob).
+        knob: the handle has no clear long side in the panel plane.
     """
 
     centre: np.ndarray
     normal: np.ndarray
     long_axis: np.ndarray
+    knob: bool = False
 
     def grasp_rotation(self) -> np.ndarray:
         """EE rotation: x (approach) into the panel, z (dorsal-palmar) along the handle."""
@@ -115,14 +117,37 @@ def handle_frame(perception: ObjectPerception, knob_ratio: float = 1.3) -> Handl
     n = n / np.linalg.norm(n)
     in_plane = np.argsort(np.abs(h_axes.T @ n))[:2]
     a, b = sorted(in_plane, key=lambda i: -h_half[i])
-    if h_half[a] < knob_ratio * h_half[b]:
+    knob = bool(h_half[a] < knob_ratio * h_half[b])
+    if knob:
         long_axis = np.array([0.0, 0.0, 1.0])
     else:
         long_axis = h_axes[:, a] - (h_axes[:, a] @ n) * n
         long_axis /= np.linalg.norm(long_axis)
         if long_axis[2] < -1e-9 or (abs(long_axis[2]) <= 1e-9 and long_axis[1] < 0):
             long_axis = -long_axis
-    return HandleFrame(hc, n, long_axis)
+    return HandleFrame(hc, n, long_axis, knob)
+
+
+def canonical_long_axis(v: np.ndarray) -> np.ndarray:
+    """``v`` (a unit in-plane direction) signed as :func:`handle_frame` signs a long axis:
+    upward, or toward +y where it is horizontal (the wrist is not turned over)."""
+    if v[2] < -1e-9 or (abs(v[2]) <= 1e-9 and v[1] < 0):
+        return -v
+    return v
+
+
+def knob_axis_toward_hinge(normal: np.ndarray, alpha: np.ndarray, min_m: float = 0.05) -> np.ndarray | None:
+    """A knob's grasp long axis that makes the fingers close along the way to a revolute part's
+    hinge (``alpha``: the vector from the handle to the joint axis, closed-part frame): across
+    the panel from it, so the knob cannot slide out between the frictionless fingers as the part
+    turns and its handle's path bends toward the hinge. ``None`` where ``alpha`` has less than
+    ``min_m`` in the panel plane (a drawer: its alpha is its axis)."""
+    a = np.asarray(alpha, dtype=float)
+    a_in = a - (a @ normal) * normal
+    if float(np.linalg.norm(a_in)) < min_m:
+        return None
+    z = np.cross(normal, a_in)
+    return canonical_long_axis(z / float(np.linalg.norm(z)))
 
 
 def _yaw(quat_xyzw: np.ndarray) -> float:

@@ -42,7 +42,7 @@ from openheart.overrides import apply_overrides
 from openheart.rotations import quat_to_matrix, rot_z, yaw_of_quat
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS
-from planner.scripted import HandleFrame, handle_frame
+from planner.scripted import HandleFrame, handle_frame, knob_axis_toward_hinge
 from robots import spec
 
 if TYPE_CHECKING:
@@ -87,6 +87,9 @@ class TeacherConfig:
     release_open_m: after letting go, the gripper stays open and the EE backs off until the
         fingers are this far apart [m] ...
     release_out_m: ... and the EE is this far out from the handle along its normal [m].
+    knob_pinch_toward_hinge: a knob on a revolute part is grasped with the fingers closing along
+        the way to the hinge (vertically on a flap) instead of horizontally
+        (:func:`planner.scripted.knob_axis_toward_hinge`).
     """
 
     standoff_m: float = 0.50
@@ -117,6 +120,7 @@ class TeacherConfig:
     stall_mps: float = 0.01
     release_open_m: float = 0.06
     release_out_m: float = 0.06
+    knob_pinch_toward_hinge: bool = False
 
 
 def with_overrides(cfg: TeacherConfig, items: list[str] | tuple[str, ...]) -> TeacherConfig:
@@ -228,7 +232,11 @@ class FeedbackTeacher:
         rot = np.eye(3) if priv is None else priv.rotation
         normal = rot @ h.normal
         pull_dir = normal if priv is None else priv.opening_dir
-        grasp_rot = HandleFrame(hc, normal, rot @ h.long_axis).grasp_rotation()
+        long_axis = h.long_axis
+        if cfg.knob_pinch_toward_hinge and h.knob and priv is not None:
+            long_axis = knob_axis_toward_hinge(h.normal, rot.T @ priv.alpha)
+            long_axis = h.long_axis if long_axis is None else long_axis
+        grasp_rot = HandleFrame(hc, normal, rot @ long_axis).grasp_rotation()
 
         # The state's odometry, fresher than the perception's 10 Hz copy of it.
         yaw = yaw_of_quat(state.base_quat_xyzw)

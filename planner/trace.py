@@ -185,7 +185,8 @@ class TracingPlanner(DaggerPlanner):
 
 def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
     """One traced step for the ``steps`` list: its time, the teacher's mode, both gripper
-    commands (the sent one, after the pull assist), the actor's and the label's EE lead along the
+    commands (the sent one, after the pull assist), the EE's distance to the handle, the gap
+    between the finger pads, whether both fingers touch the handle, the actor's and the label's EE lead along the
     true opening direction, what the pull assist did (``""``, ``"pull"``, ``"hold"``), and how far
     the handle has moved since the episode's start."""
     return {
@@ -194,6 +195,8 @@ def step_row(k: int, r: Step, dt_s: float) -> dict[str, Any]:
         "close": bool(r.close),
         "teacher_close": bool(r.teacher_close),
         "ee_to_handle_m": round(r.ee_to_handle_m, 4),
+        "finger_gap_m": round(r.finger_gap_m, 4),
+        "on_handle": bool(r.on_handle),
         "lead_along_m": round(r.lead_along_m, 4),
         "label_lead_along_m": round(r.label_lead_along_m, 4),
         "assist": r.assist,

@@ -45,9 +45,28 @@ def test_handle_frame_from_the_cuboids(handle: np.ndarray, long_axis: tuple[int,
     np.testing.assert_allclose(h.centre, handle.mean(axis=0))
     np.testing.assert_allclose(h.normal, [-1.0, 0.0, 0.0], atol=1e-12)  # out of the panel, toward the robot
     np.testing.assert_allclose(h.long_axis, long_axis, atol=1e-12)
+    assert h.knob == (handle is KNOB)
     rot = h.grasp_rotation()
     np.testing.assert_allclose(rot.T @ rot, np.eye(3), atol=1e-12)
     np.testing.assert_allclose(rot[:, 0], [1.0, 0.0, 0.0], atol=1e-12)  # approach into the panel
+
+
+def test_a_knob_pinched_toward_the_hinge_closes_the_fingers_along_the_way_to_it() -> None:
+    from planner.scripted import HandleFrame, knob_axis_toward_hinge
+
+    n = np.array([-1.0, 0.0, 0.0])
+    # A flap hinged 0.3 m above the knob: the fingers (the grasp's y axis) close vertically.
+    up = knob_axis_toward_hinge(n, np.array([0.0, 0.0, 0.3]))
+    assert up is not None
+    np.testing.assert_allclose(up, [0.0, 1.0, 0.0], atol=1e-12)  # signed as a long axis is
+    fingers = HandleFrame(np.zeros(3), n, up).grasp_rotation()[:, 1]
+    np.testing.assert_allclose(np.abs(fingers), [0.0, 0.0, 1.0], atol=1e-12)
+    # A side door hinged 0.4 m to the left: horizontally, as the knob's own grasp does.
+    side = knob_axis_toward_hinge(n, np.array([0.0, 0.4, 0.0]))
+    assert side is not None
+    np.testing.assert_allclose(side, [0.0, 0.0, 1.0], atol=1e-12)
+    # A drawer's alpha is its axis, out of the panel: nothing to turn toward.
+    assert knob_axis_toward_hinge(n, np.array([-1.0, 0.0, 0.0])) is None
 
 
 def test_it_is_a_planner_and_the_factory_builds_it() -> None:
