@@ -37,12 +37,10 @@ observation still records the student's own action.
 
 from __future__ import annotations
 
-import math
 from collections import deque
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
@@ -83,15 +81,6 @@ class PullAssistConfig:
     speed_max_mps: while the EE moves faster than this over the window [m/s], the lead is
         shortened in proportion, so a part that swings open fast is not flung out of a loose
         grip (0: never).
-    turn_weight: while a grasp holds, the gripper's commanded orientation is turned toward the
-        one it had when the grasp began, rotated as far as the handle's way of motion has turned
-        since (a turning part turns its handle's path with it; a sliding one does not), by this
-        weight against the student's own (0: the student's orientation; 1: fully turned). A
-        frictionless pinch on a knob of a flap was seen slipping off at the same 12-13 cm every
-        pull while the gripper kept its orientation (docs/planner.md, "Stage 30").
-    turn_max_rad: the largest turn [rad] so estimated.
-    turn_smoothing: weight of each new motion direction in the running one the turn is taken
-        from (1: the latest window's alone).
     """
 
     lead_min_m: float = 0.05
@@ -105,9 +94,6 @@ class PullAssistConfig:
     follow_weight: float = 0.5
     hold_steps: int = 150
     speed_max_mps: float = 0.0
-    turn_weight: float = 0.0
-    turn_max_rad: float = 1.2
-    turn_smoothing: float = 0.3
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -126,12 +112,6 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist hold_steps {self.hold_steps}: >= 0")
         if self.speed_max_mps < 0.0:
             raise ConfigError(f"pull assist speed_max_mps {self.speed_max_mps}: >= 0")
-        if not 0.0 <= self.turn_weight <= 1.0:
-            raise ConfigError(f"pull assist turn_weight {self.turn_weight}: in [0, 1]")
-        if not 0.0 < self.turn_max_rad <= math.pi:
-            raise ConfigError(f"pull assist turn_max_rad {self.turn_max_rad}: in (0, pi]")
-        if not 0.0 < self.turn_smoothing <= 1.0:
-            raise ConfigError(f"pull assist turn_smoothing {self.turn_smoothing}: in (0, 1]")
 
 
 class PullAssist:
@@ -153,9 +133,6 @@ class PullAssist:
         self._prev_finger: float | None = None
         self._moving_out: np.ndarray | None = None
         self._held = 0
-        self._grip_rot: np.ndarray | None = None  # world orientation commanded as the grasp began
-        self._path_first: np.ndarray | None = None  # the handle's first way of motion in this grasp
-        self._path_now: np.ndarray | None = None  # its running way of motion
         self.active_steps = 0
         self.held_releases = 0
 
@@ -165,20 +142,15 @@ class PullAssist:
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
         self._moving_out, self._held = None, 0
-        self._end_grasp()
         self.active_steps = 0
         self.held_releases = 0
-
-    def _end_grasp(self) -> None:
-        self._grip_rot = self._path_first = self._path_now = None
 
     def ee_world(self, state: RobotState) -> np.ndarray:
         p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
         return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
 
     def __call__(self, cmd: Command, state: RobotState) -> Command:
-        """``cmd`` with its EE position (and, with ``turn_weight``, orientation) changed where a
-        held outward pull is under way."""
+        """``cmd`` with its EE position changed where a held outward pull is under way."""
         cfg = self.config
         if not cmd.gripper_close and self._moving_out is not None and self._held < cfg.hold_steps:
             return self._hold(cmd, state)
@@ -191,22 +163,15 @@ class PullAssist:
         self._moving_out = None
         if not holding or self._normal is None:
             self._recent.clear()
-            self._end_grasp()
             return cmd
         ee = self.ee_world(state)
         m, moved = self._motion_out(ee)
         base = np.asarray(state.base_pos_world, dtype=float)
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
-        quat = self._turned(cmd, r_wh, m)
-        turned = quat is not cmd.ee_quat_xyzw
         lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
         length = float(np.linalg.norm(lead))
         if length < 1e-6 or float(lead @ self._normal) < cfg.pass_below * length:
-            # Pressing into the panel: closing on the handle, or pushing the part shut.
-            if not turned:
-                return cmd
-            self.active_steps += 1
-            return Command(cmd.ee_pos_m, quat, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+            return cmd  # pressing into the panel: closing on the handle, or pushing the part shut
         u = lead / length
         out = float(u @ self._normal)
         if out < cfg.outward_floor:
@@ -223,36 +188,7 @@ class PullAssist:
             reach *= cfg.speed_max_mps / ee_speed
         goal = ee + reach * u
         self.active_steps += 1
-        return Command(r_wh.T @ (goal - base), quat, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
-
-    def _turned(self, cmd: Command, r_wh: np.ndarray, m: np.ndarray | None) -> np.ndarray:
-        """The EE orientation to send while a grasp holds (heading frame, xyzw): ``cmd``'s own
-        (the same array) unless ``turn_weight`` is set and the handle's way of motion has turned
-        since the grasp began; then the grasp's first orientation turned as far, blended with
-        ``cmd``'s by ``turn_weight``. ``m``: this step's way of motion, or ``None``."""
-        cfg = self.config
-        if cfg.turn_weight <= 0.0:
-            return cmd.ee_quat_xyzw
-        if self._grip_rot is None:
-            self._grip_rot = r_wh @ quat_to_matrix(np.asarray(cmd.ee_quat_xyzw, dtype=float))
-        if m is not None:
-            if self._path_first is None or self._path_now is None:
-                self._path_first = self._path_now = m
-            else:
-                run = (1.0 - cfg.turn_smoothing) * self._path_now + cfg.turn_smoothing * m
-                self._path_now = run / max(float(np.linalg.norm(run)), 1e-9)
-        if self._path_first is None or self._path_now is None:
-            return cmd.ee_quat_xyzw
-        axis = np.cross(self._path_first, self._path_now)
-        sin = float(np.linalg.norm(axis))
-        angle = math.atan2(sin, float(self._path_first @ self._path_now))
-        if sin < 1e-9 or angle < 1e-3:
-            return cmd.ee_quat_xyzw
-        turn = Rotation.from_rotvec(axis / sin * min(angle, cfg.turn_max_rad))
-        goal = turn * Rotation.from_matrix(self._grip_rot)
-        own = Rotation.from_matrix(r_wh @ quat_to_matrix(np.asarray(cmd.ee_quat_xyzw, dtype=float)))
-        blended = own * Rotation.from_rotvec(cfg.turn_weight * (own.inv() * goal).as_rotvec())
-        return np.asarray((Rotation.from_matrix(r_wh.T) * blended).as_quat(), dtype=float)
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
 
     def _motion_out(self, ee: np.ndarray) -> tuple[np.ndarray | None, float]:
         """Record ``ee``; the unit direction of its motion over the window where that is at
@@ -276,7 +212,6 @@ class PullAssist:
             self._moving_out, self._held = None, 0
             self._closed_steps = 0
             self._recent.clear()
-            self._end_grasp()
             return cmd
         self._moving_out = m
         self._held += 1
@@ -286,5 +221,4 @@ class PullAssist:
         base = np.asarray(state.base_pos_world, dtype=float)
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         goal = ee + cfg.lead_min_m * self._moving_out
-        quat = self._turned(cmd, r_wh, m)
-        return Command(r_wh.T @ (goal - base), quat, cmd.base_vel, True, cmd.seq, cmd.stamp_s)
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, True, cmd.seq, cmd.stamp_s)
