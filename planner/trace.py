@@ -121,8 +121,8 @@ class TracingPlanner(DaggerPlanner):
     """The DAgger wrapper with the student always driving (beta 0), recording per step the
     teacher's mode, the EE-to-handle distance, both gripper commands and the finger contact."""
 
-    def __init__(self, student: LearnedPlanner, teacher: str = "feedback") -> None:
-        super().__init__(student, beta=0.0, teacher=teacher)
+    def __init__(self, student: LearnedPlanner, teacher: str = "feedback", teacher_set: tuple[str, ...] = ()) -> None:
+        super().__init__(student, beta=0.0, teacher=teacher, teacher_set=teacher_set)
         self.rows: list[Step] = []
         self._priv: Privileged | None = None
         self._handle_start: np.ndarray | None = None
@@ -214,6 +214,7 @@ def trace(
     every: int = 0,
     low_level: str = "ideal",
     pull_assist: PullAssistConfig | None = DEFAULT_ASSIST,
+    teacher_set: tuple[str, ...] = (),
 ) -> list[Trace]:
     """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object (``["all"]``:
     every object of ``split``), shadowed by ``teacher`` (a feedback teacher of
@@ -221,7 +222,9 @@ def trace(
     legged robot under the whole-body QP, the actor's base command held in the QP's range as
     ``openheart eval`` holds it); with ``every`` N > 0, each trace also lists every N-th step
     (:func:`step_row`). The actor's commands go through :mod:`planner.pull_assist` with settings
-    ``pull_assist`` (the eval's default; ``None``: the actor alone)."""
+    ``pull_assist`` (the eval's default; ``None``: the actor alone). ``teacher_set``: ``FIELD=VALUE``
+    overrides of the shadowing teacher's :class:`planner.teacher.TeacherConfig` (the ones the
+    actor's DAgger ran with)."""
     if every < 0:
         raise ConfigError(f"--every {every}: a step count >= 0")
     from openheart.evaluation import episode_seed, run_episode
@@ -243,7 +246,7 @@ def trace(
     student = LearnedPlanner.from_checkpoint(checkpoint, base_vel_limit=limit)
     if pull_assist is not None:
         student.pull_assist = PullAssist(pull_assist)
-    planner = TracingPlanner(student, teacher)
+    planner = TracingPlanner(student, teacher, tuple(teacher_set))
     out: list[Trace] = []
     for name in objects:
         i, obj = catalogue[name]
@@ -343,10 +346,19 @@ def main(argv: list[str] | None = None) -> None:
         metavar="N",
         help="also list every N-th step: mode, gripper commands, the actor's and the label's EE lead along the opening",
     )
+    p.add_argument(
+        "--teacher-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="overrides of the shadowing teacher's TeacherConfig (those its DAgger ran with)",
+    )
     add_pull_assist_arguments(p)
     a = p.parse_args(argv)
     assist = pull_assist_from_args(a)
-    traces = trace(a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level, assist)
+    traces = trace(
+        a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level, assist, a.teacher_set
+    )
     for t in traces:
         print(json.dumps({**asdict(t), "outcome": classify(t)}))
     if a.summary:

@@ -157,3 +157,10 @@ def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
     assert t.trot_by_mode["walk"] > 0.5  # the approach walks
     with pytest.raises(ConfigError, match="--low-level 'pd'"):
         trace(CKPT, ["test_12_drawer_bar"], episodes=1, low_level="pd")
+
+
+def test_the_shadowing_teacher_takes_the_overrides_its_dagger_ran_with() -> None:
+    with pytest.raises(ConfigError, match="no_such_field"):
+        trace(CKPT, ["train_13_drawer_handle"], episodes=1, teacher_set=("no_such_field=1",))
+    (t,) = trace(CKPT, ["train_07_up_handle"], episodes=1, teacher_set=("knob_pinch_toward_hinge=true",))
+    assert sum(t.modes.values()) == 750
