@@ -234,8 +234,8 @@ class FeedbackTeacher:
         pull_dir = normal if priv is None else priv.opening_dir
         long_axis = h.long_axis
         if cfg.knob_pinch_toward_hinge and h.knob and priv is not None:
-            long_axis = knob_axis_toward_hinge(h.normal, rot.T @ priv.alpha)
-            long_axis = h.long_axis if long_axis is None else long_axis
+            across = knob_axis_toward_hinge(h.normal, rot.T @ priv.alpha)
+            long_axis = h.long_axis if across is None else across
         grasp_rot = HandleFrame(hc, normal, rot @ long_axis).grasp_rotation()
 
         # The state's odometry, fresher than the perception's 10 Hz copy of it.
