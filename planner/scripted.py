@@ -122,9 +122,7 @@ def handle_frame(perception: ObjectPerception, knob_ratio: float = 1.3) -> Handl
         long_axis = np.array([0.0, 0.0, 1.0])
     else:
         long_axis = h_axes[:, a] - (h_axes[:, a] @ n) * n
-        long_axis /= np.linalg.norm(long_axis)
-        if long_axis[2] < -1e-9 or (abs(long_axis[2]) <= 1e-9 and long_axis[1] < 0):
-            long_axis = -long_axis
+        long_axis = canonical_long_axis(long_axis / np.linalg.norm(long_axis))
     return HandleFrame(hc, n, long_axis, knob)
 
 
@@ -138,10 +136,10 @@ def canonical_long_axis(v: np.ndarray) -> np.ndarray:
 
 def knob_axis_toward_hinge(normal: np.ndarray, alpha: np.ndarray, min_m: float = 0.05) -> np.ndarray | None:
     """A knob's grasp long axis that makes the fingers close along the way to a revolute part's
-    hinge (``alpha``: the vector from the handle to the joint axis, closed-part frame): across
-    the panel from it, so the knob cannot slide out between the frictionless fingers as the part
-    turns and its handle's path bends toward the hinge. ``None`` where ``alpha`` has less than
-    ``min_m`` in the panel plane (a drawer: its alpha is its axis)."""
+    hinge (``alpha``: the vector from the handle to the joint axis, closed-part frame): in the
+    panel plane, square to that way, so the knob cannot slide out between the frictionless
+    fingers as the part turns and its handle's path bends toward the hinge. ``None`` where
+    ``alpha`` has less than ``min_m`` in the panel plane (a drawer: its alpha is its axis)."""
     a = np.asarray(alpha, dtype=float)
     a_in = a - (a @ normal) * normal
     if float(np.linalg.norm(a_in)) < min_m:

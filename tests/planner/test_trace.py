@@ -162,5 +162,11 @@ def test_a_trace_on_the_legged_robot_is_the_evals_episode() -> None:
 def test_the_shadowing_teacher_takes_the_overrides_its_dagger_ran_with() -> None:
     with pytest.raises(ConfigError, match="no_such_field"):
         trace(CKPT, ["train_13_drawer_handle"], episodes=1, teacher_set=("no_such_field=1",))
-    (t,) = trace(CKPT, ["train_07_up_handle"], episodes=1, teacher_set=("knob_pinch_toward_hinge=true",))
+    from planner.policy import LearnedPlanner
+    from planner.teacher import FeedbackTeacher
+    from planner.trace import TracingPlanner
+
+    shadow = TracingPlanner(LearnedPlanner.from_checkpoint(CKPT), "feedback", ("knob_pinch_toward_hinge=true",))
+    assert isinstance(shadow.expert, FeedbackTeacher) and shadow.expert.config.knob_pinch_toward_hinge
+    (t,) = trace(CKPT, ["train_23_up_knob"], episodes=1, teacher_set=("knob_pinch_toward_hinge=true",))
     assert sum(t.modes.values()) == 750
