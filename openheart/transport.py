@@ -46,8 +46,16 @@ class Inbox:
 
     def __init__(self) -> None:
         self._q: queue.SimpleQueue[tuple[int, bytes]] = queue.SimpleQueue()
+        #: Set by :meth:`request_stop` (a signal handler) at once, ahead of its item in the queue.
+        self.stop_requested = False
 
     def put(self, tag: int, payload: bytes) -> None:
+        self._q.put((tag, payload))
+
+    def request_stop(self, tag: int, payload: bytes) -> None:
+        """Queue the stop item ``(tag, payload)`` and mark the stop at once: items queued before
+        it (a peer that the same Ctrl-C stopped first, say) can then be read as its effect."""
+        self.stop_requested = True
         self._q.put((tag, payload))
 
     def get(self, timeout_s: float | None) -> tuple[int, bytes] | None:

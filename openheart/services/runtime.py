@@ -138,7 +138,7 @@ def stop_on_signals(inbox: Inbox) -> Iterator[None]:
 
     def handler(signum: int, frame: object) -> None:
         del frame
-        inbox.put(Tag.STOP, str(signum).encode())
+        inbox.request_stop(Tag.STOP, str(signum).encode())
 
     old = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
     try:

@@ -318,6 +318,11 @@ class SimService(ServiceBase):
             if tag == Tag.PEER:
                 service, alive = self.handle_peer(payload)
                 if not alive and service in peers:
+                    if not self.inbox.stop_requested:
+                        time.sleep(0.05)  # a Ctrl-C to the whole group may reach this process last
+                    if self.inbox.stop_requested:  # the same signal stopped the peer: stop as asked
+                        self._shutdown = True
+                        raise _Abort(ABORTED_BY_SIGNAL)
                     raise _Abort(f"{service} went down")
                 continue
             return item

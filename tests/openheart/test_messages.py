@@ -240,3 +240,15 @@ def test_local_bus_delivers_in_order_and_tracks_liveliness() -> None:
     assert b.query("k/stats/*", 0.1) == [b'{"n": 1}']
     a.close()
     assert not live.is_alive("sim") and events == [("sim", True), ("sim", False)]
+
+
+def test_a_stop_request_is_marked_at_once_and_queued_behind_earlier_items() -> None:
+    """A signal handler's stop is seen by the service at once (``stop_requested``), while
+    its item keeps its place in the queue: a peer's going down queued before it (the same
+    Ctrl-C stopped the peer first) can be read as the stop it is."""
+    inbox = Inbox()
+    inbox.put(5, b"peer down")
+    assert not inbox.stop_requested
+    inbox.request_stop(8, b"2")
+    assert inbox.stop_requested
+    assert inbox.get(0.1) == (5, b"peer down") and inbox.get(0.1) == (8, b"2")
