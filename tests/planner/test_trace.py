@@ -53,8 +53,7 @@ def test_the_pull_assist_runs_as_in_the_eval_and_each_step_says_what_it_did() ->
             assert r["close"]
     moved = [r["handle_moved_m"] for r in t.steps]
     assert moved[0] == 0.0 and min(moved) >= 0.0
-    if t.open_fraction > 0.1:  # the drawer came out: its handle with it
-        assert max(moved) > 0.02
+    assert t.open_fraction > 0.1 and max(moved) > 0.02  # the drawer came out, its handle with it
     (bare,) = trace(CKPT, ["train_13_drawer_handle"], episodes=1, pull_assist=None, every=1)
     assert bare.pull_assist_steps is None and bare.pull_assist_held is None
     assert bare.steps is not None and {r["assist"] for r in bare.steps} == {""}
