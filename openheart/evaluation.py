@@ -97,13 +97,19 @@ class EpisodeResult:
     pull_assist_steps: int | None = None
     #: ... of them, steps whose "open" it held back (``PullAssistConfig.hold_steps``).
     pull_assist_held: int | None = None
+    #: ... steps whose EE target it moved onto a knob's centre (``PullAssistConfig.knob_centre_m``).
+    pull_assist_centred: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
         extra = (
             {}
             if self.pull_assist_steps is None
-            else {"pull_assist_steps": self.pull_assist_steps, "pull_assist_held": self.pull_assist_held}
+            else {
+                "pull_assist_steps": self.pull_assist_steps,
+                "pull_assist_held": self.pull_assist_held,
+                "pull_assist_centred": self.pull_assist_centred,
+            }
         )
         return {
             "object": self.object,
@@ -326,6 +332,7 @@ def run_episode(
     if assist is not None:
         res.pull_assist_steps = int(assist.active_steps)
         res.pull_assist_held = int(assist.held_releases)
+        res.pull_assist_centred = int(assist.centred_steps)
     return res
 
 

@@ -50,6 +50,12 @@ from planner.observations import ARM_Q_IN_JOINTS
 from planner.scripted import handle_frame
 from robots import spec
 
+#: ``knob_centre_m``: the most the EE target is moved along the grasp's free axis [m] (about a
+#: knob head's radius), and the largest cosine of the handle's motion with that axis at which
+#: the knob's place along it is taken to stay.
+KNOB_CENTRE_SHIFT_MAX_M = 0.03
+KNOB_CENTRE_MOTION_MAX = 0.3
+
 
 @dataclass(frozen=True)
 class PullAssistConfig:
@@ -81,6 +87,13 @@ class PullAssistConfig:
     speed_max_mps: while the EE moves faster than this over the window [m/s], the lead is
         shortened in proportion, so a part that swings open fast is not flung out of a loose
         grip (0: never).
+    knob_centre_m: on a knob, while the gripper is commanded closed, the EE target's part along
+        the grasp's free axis (the EE's z: across the fingers' closing axis and the approach)
+        is set to the closed knob centre's, while the EE is within this distance [m] of that
+        centre, or the handle's motion runs across that axis (a side door's or a drawer's knob
+        keeps its height, a flap's its lateral place); 0: off. The fingers' pads are 24 mm tall
+        and frictionless: a knob's round head pinched 15 mm off its centre is squeezed out of
+        them as the pull starts (docs/planner.md, "Stage 31").
     """
 
     lead_min_m: float = 0.05
@@ -94,6 +107,7 @@ class PullAssistConfig:
     follow_weight: float = 0.5
     hold_steps: int = 150
     speed_max_mps: float = 0.0
+    knob_centre_m: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -112,6 +126,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist hold_steps {self.hold_steps}: >= 0")
         if self.speed_max_mps < 0.0:
             raise ConfigError(f"pull assist speed_max_mps {self.speed_max_mps}: >= 0")
+        if self.knob_centre_m < 0.0:
+            raise ConfigError(f"pull assist knob_centre_m {self.knob_centre_m}: >= 0")
 
 
 class PullAssist:
@@ -128,6 +144,8 @@ class PullAssist:
         self.config = config or PullAssistConfig()
         self.kin = arm_kinematics()
         self._normal: np.ndarray | None = None
+        self._knob_centre: np.ndarray | None = None
+        self._grasp_motion: np.ndarray | None = None  # the handle's last outward motion in this grasp
         self._recent: deque[np.ndarray] = deque(maxlen=self.config.window_steps + 1)
         self._closed_steps = 0
         self._prev_finger: float | None = None
@@ -135,22 +153,59 @@ class PullAssist:
         self._held = 0
         self.active_steps = 0
         self.held_releases = 0
+        self.centred_steps = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
-        self._normal = handle_frame(perception).normal if has_object else None
+        frame = handle_frame(perception) if has_object else None
+        self._normal = None if frame is None else frame.normal
+        self._knob_centre = None if frame is None or not frame.knob else frame.centre
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
-        self._moving_out, self._held = None, 0
+        self._moving_out, self._held, self._grasp_motion = None, 0, None
         self.active_steps = 0
         self.held_releases = 0
+        self.centred_steps = 0
 
     def ee_world(self, state: RobotState) -> np.ndarray:
         p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
         return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
 
     def __call__(self, cmd: Command, state: RobotState) -> Command:
-        """``cmd`` with its EE position changed where a held outward pull is under way."""
+        """``cmd`` with its EE position changed where a held outward pull is under way, or
+        where it closes on a knob off the knob's centre."""
+        out = self._assist(cmd, state)
+        if not out.gripper_close:
+            self._grasp_motion = None
+        elif self.config.knob_centre_m > 0.0 and self._knob_centre is not None:
+            return self._centred(out, state)
+        return out
+
+    def _centred(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE target moved along the grasp's free axis onto the knob centre."""
+        cfg = self.config
+        assert self._knob_centre is not None
+        p_b, r_b = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        r_base = quat_to_matrix(state.base_quat_xyzw)
+        base = np.asarray(state.base_pos_world, dtype=float)
+        ee = base + r_base @ p_b
+        free = r_base @ r_b[:, 2]
+        if self._moving_out is not None:
+            self._grasp_motion = self._moving_out
+        motion = self._grasp_motion
+        near = float(np.linalg.norm(ee - self._knob_centre)) <= cfg.knob_centre_m
+        if not near and (motion is None or abs(float(motion @ free)) > KNOB_CENTRE_MOTION_MAX):
+            return cmd
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        goal = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
+        shift = float(np.clip((self._knob_centre - goal) @ free, -KNOB_CENTRE_SHIFT_MAX_M, KNOB_CENTRE_SHIFT_MAX_M))
+        if shift == 0.0:
+            return cmd
+        self.centred_steps += 1
+        goal = goal + shift * free
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+
+    def _assist(self, cmd: Command, state: RobotState) -> Command:
         cfg = self.config
         if not cmd.gripper_close and self._moving_out is not None and self._held < cfg.hold_steps:
             return self._hold(cmd, state)

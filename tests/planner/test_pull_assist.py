@@ -270,3 +270,60 @@ def test_a_fast_swing_shortens_the_lead() -> None:
         np.testing.assert_allclose(_lead(assist, s, out), want * NORMAL, atol=1e-9)
     with pytest.raises(ConfigError, match="speed_max_mps"):
         PullAssistConfig(speed_max_mps=-1.0)
+
+
+def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_axis() -> None:
+    """knob_centre_m: while the gripper is commanded closed on a knob and the EE is within that
+    distance of the closed knob's centre, the EE target moves along the EE's z (the axis the
+    frictionless pads cannot hold) onto the centre's place on it, by at most 3 cm; nothing
+    else changes, and nothing changes with the gripper open, far from the knob, on a bar, or
+    with the setting 0 (the default)."""
+    from openheart.rotations import quat_to_matrix
+    from planner.observations import ARM_Q_IN_JOINTS
+    from planner.pull_assist import KNOB_CENTRE_SHIFT_MAX_M
+
+    base = np.array([-0.6, -0.2, 0.33])
+    s = _state(base)
+    probe = PullAssist(PullAssistConfig(knob_centre_m=0.05))
+    ee = probe.ee_world(s)
+    _, r_b = probe.kin.fk(s.joint_pos[ARM_Q_IN_JOINTS[:6]])
+    free = quat_to_matrix(s.base_quat_xyzw) @ r_b[:, 2]
+    # A 40 mm knob 10 mm below the EE (along its z), its front 10 mm ahead of the EE; the panel behind it.
+    centre = ee - 0.01 * free + np.array([0.03, 0.0, 0.0])
+    knob_half = np.array([0.01, 0.02, 0.02])
+    knob = _box(tuple(centre - knob_half), tuple(centre + knob_half))  # type: ignore[arg-type]
+    panel = _box((centre[0] + 0.01, -0.6, 0.2), (centre[0] + 0.03, 0.4, 1.2))
+
+    def perception(handle: np.ndarray) -> ObjectPerception:
+        return ObjectPerception(handle, panel, base, s.base_quat_xyzw)
+
+    lead = np.array([0.0, 0.004, 0.002])
+    assist = PullAssist(PullAssistConfig(knob_centre_m=0.05))
+    assist.reset(perception(knob))
+    c = _command(assist, s, lead)
+    out = assist(c, s)
+    shift = _lead(assist, s, out) - _lead(assist, s, c)
+    np.testing.assert_allclose(shift, (centre - (ee + lead)) @ free * free, atol=1e-9)
+    assert float(np.linalg.norm(shift)) > 0.005 and assist.centred_steps == 1
+    np.testing.assert_allclose(out.ee_quat_xyzw, c.ee_quat_xyzw)
+    assert out.gripper_close
+    # At most 3 cm.
+    far_target = _command(assist, s, lead + 0.08 * free)
+    moved = _lead(assist, s, assist(far_target, s)) - _lead(assist, s, far_target)
+    np.testing.assert_allclose(np.linalg.norm(moved), KNOB_CENTRE_SHIFT_MAX_M, atol=1e-9)
+    # Open gripper, a bar, the default: unchanged.
+    c_open = _command(assist, s, lead, close=False)
+    assert assist(c_open, s) is c_open
+    bar_half = np.array([0.01, 0.01, 0.08])
+    bar = _box(tuple(centre - bar_half), tuple(centre + bar_half))  # type: ignore[arg-type]
+    assist.reset(perception(bar))
+    assert assist(c, s) is c
+    default = PullAssist()
+    default.reset(perception(knob))
+    assert default(c, s) is c and PullAssistConfig().knob_centre_m == 0.0
+    # The EE farther from the knob than knob_centre_m, and no motion of the handle known: unchanged.
+    away = PullAssist(PullAssistConfig(knob_centre_m=0.005))
+    away.reset(perception(knob))
+    assert away(c, s) is c
+    with pytest.raises(ConfigError, match="knob_centre_m"):
+        PullAssistConfig(knob_centre_m=-0.01)
