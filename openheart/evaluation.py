@@ -58,6 +58,8 @@ class EvalConfig:
     split: str = "test"
     episodes: int = 10
     objects: int | None = None
+    #: only the objects whose name contains one of these (``--only knob``); every one must match some
+    only: tuple[str, ...] = ()
     low_level: str = "qp"
     seed: int = 0
     episode_s: float = EPISODE_S
@@ -529,6 +531,11 @@ def _objects(cfg: EvalConfig) -> list[tuple[int, Any]]:
     from planner.articulated import list_objects
 
     objs = list(enumerate(list_objects(cfg.split)))
+    if cfg.only:
+        unmatched = [p for p in cfg.only if not any(p in o.name for _, o in objs)]
+        if unmatched:
+            raise ConfigError(f"--only {' '.join(unmatched)}: no {cfg.split} object's name contains it")
+        objs = [(i, o) for i, o in objs if any(p in o.name for p in cfg.only)]
     if cfg.objects is not None and cfg.objects < len(objs):
         idx = np.random.default_rng(cfg.seed).choice(len(objs), cfg.objects, replace=False)
         objs = [objs[i] for i in sorted(idx)]

@@ -210,7 +210,7 @@ class LearnedPlanner:
                 cmd.stamp_s,
             )
         if self.pull_assist is not None:
-            cmd = self.pull_assist(cmd, state)
+            cmd = self.pull_assist(cmd, state, self.last_actor_in[self.model.alpha_in_actor])
         return cmd
 
 

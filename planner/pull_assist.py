@@ -55,6 +55,8 @@ from robots import spec
 #: the knob's place along it is taken to stay.
 KNOB_CENTRE_SHIFT_MAX_M = 0.03
 KNOB_CENTRE_MOTION_MAX = 0.3
+#: ``knob_centre_along_hinge``: the least cosine of the hinge axis (from alpha) with the free axis.
+KNOB_CENTRE_HINGE_COS = 0.8
 
 
 @dataclass(frozen=True)
@@ -94,6 +96,11 @@ class PullAssistConfig:
         keeps its height, a flap's its lateral place); 0: off. The fingers' pads are 24 mm tall
         and frictionless: a knob's round head pinched 15 mm off its centre is squeezed out of
         them as the pull starts (docs/planner.md, "Stage 31").
+    knob_centre_along_hinge: ... and only where the planner's alpha (passed to the call) puts the
+        hinge axis along that free axis (cosine at least ``KNOB_CENTRE_HINGE_COS``): a revolute
+        part's handle keeps its place along the hinge axis, so a side door's knob pinched across
+        the fingers' height stays at its height, and a flap's pinched the same way does not.
+        Without an alpha it is not asked.
     """
 
     lead_min_m: float = 0.05
@@ -108,6 +115,7 @@ class PullAssistConfig:
     hold_steps: int = 150
     speed_max_mps: float = 0.0
     knob_centre_m: float = 0.0
+    knob_centre_along_hinge: bool = True
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -171,17 +179,18 @@ class PullAssist:
         p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
         return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
 
-    def __call__(self, cmd: Command, state: RobotState) -> Command:
+    def __call__(self, cmd: Command, state: RobotState, alpha_b: np.ndarray | None = None) -> Command:
         """``cmd`` with its EE position changed where a held outward pull is under way, or
-        where it closes on a knob off the knob's centre."""
+        where it closes on a knob off the knob's centre; ``alpha_b``: the alpha the planner's
+        actor sees (base frame), for ``knob_centre_along_hinge``."""
         out = self._assist(cmd, state)
         if not out.gripper_close:
             self._grasp_motion = None
         elif self.config.knob_centre_m > 0.0 and self._knob_centre is not None:
-            return self._centred(out, state)
+            return self._centred(out, state, alpha_b)
         return out
 
-    def _centred(self, cmd: Command, state: RobotState) -> Command:
+    def _centred(self, cmd: Command, state: RobotState, alpha_b: np.ndarray | None) -> Command:
         """``cmd`` with its EE target moved along the grasp's free axis onto the knob centre."""
         cfg = self.config
         assert self._knob_centre is not None
@@ -196,6 +205,13 @@ class PullAssist:
         near = float(np.linalg.norm(ee - self._knob_centre)) <= cfg.knob_centre_m
         if not near and (motion is None or abs(float(motion @ free)) > KNOB_CENTRE_MOTION_MAX):
             return cmd
+        if cfg.knob_centre_along_hinge and alpha_b is not None and self._normal is not None:
+            a = r_base @ np.asarray(alpha_b, dtype=float)
+            a_in = a - float(a @ self._normal) * self._normal
+            hinge = np.cross(self._normal, a_in)
+            size = float(np.linalg.norm(hinge))
+            if size < 1e-9 or abs(float(hinge @ free)) < KNOB_CENTRE_HINGE_COS * size:
+                return cmd
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         goal = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
         shift = float(np.clip((self._knob_centre - goal) @ free, -KNOB_CENTRE_SHIFT_MAX_M, KNOB_CENTRE_SHIFT_MAX_M))

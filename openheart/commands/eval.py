@@ -15,6 +15,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--split", choices=("train", "test"), default="test")
     p.add_argument("--episodes", type=int, default=10, help="episodes per object")
     p.add_argument("--objects", type=int, default=None, help="evaluate a random subset of N objects")
+    p.add_argument(
+        "--only",
+        nargs="+",
+        default=[],
+        metavar="TEXT",
+        help="evaluate only the objects whose name contains one of these, e.g. knob or test_05_right_knob "
+        "(their episodes are the full run's)",
+    )
     p.add_argument("--low-level", choices=("qp", "ideal"), default="qp", help="qp: full legged stack")
     p.add_argument(
         "--planner",
@@ -129,6 +137,7 @@ def _eval(args: argparse.Namespace) -> int:
         split=args.split,
         episodes=args.episodes,
         objects=args.objects,
+        only=tuple(args.only),
         low_level=args.low_level,
         seed=args.seed,
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,

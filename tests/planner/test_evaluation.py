@@ -217,6 +217,20 @@ def test_a_subsample_repeats_the_full_runs_episodes_of_its_objects() -> None:
     assert any(names.index(r["object"]) > 1 for r in out["per_episode"])
 
 
+def test_only_keeps_the_objects_whose_name_matches_and_refuses_a_text_none_matches() -> None:
+    from openheart.evaluation import _objects
+
+    names = [o.name for o in list_objects("test")]
+    got = [o.name for _, o in _objects(EvalConfig(split="test", only=("right_knob", "test_13_")))]
+    assert got == [n for n in names if "right_knob" in n or "test_13_" in n] and len(got) == 3
+    # Each keeps its index in the whole split, so its episodes are the full run's.
+    assert [i for i, _ in _objects(EvalConfig(split="test", only=("right_knob",)))] == [
+        names.index(n) for n in got if "right_knob" in n
+    ]
+    with pytest.raises(ConfigError, match="no test object's name contains it"):
+        _objects(EvalConfig(split="test", only=("knob", "sofa")))
+
+
 def test_results_record_versions_and_machine() -> None:
     from functools import partial
 

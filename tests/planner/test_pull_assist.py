@@ -325,5 +325,16 @@ def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_a
     away = PullAssist(PullAssistConfig(knob_centre_m=0.005))
     away.reset(perception(knob))
     assert away(c, s) is c
+    # The actor's alpha: centred where it puts the hinge axis along the free axis (a side door's
+    # hinge, vertical, for this grasp across the fingers' height), not where it puts it across
+    # (a flap's, lateral), unless knob_centre_along_hinge is off.
+    r_base = quat_to_matrix(s.base_quat_xyzw)
+    side_door = r_base.T @ np.array([0.0, 0.4, 0.0])  # to a hinge on the left, in the base frame
+    flap = r_base.T @ np.array([0.0, 0.0, 0.3])  # to a hinge above
+    assert abs(free[2]) > 0.9
+    for alpha, along, moved_it in ((side_door, True, True), (flap, True, False), (flap, False, True)):
+        a = PullAssist(PullAssistConfig(knob_centre_m=0.05, knob_centre_along_hinge=along))
+        a.reset(perception(knob))
+        assert (a(c, s, alpha) is not c) == moved_it
     with pytest.raises(ConfigError, match="knob_centre_m"):
         PullAssistConfig(knob_centre_m=-0.01)
