@@ -277,7 +277,7 @@ def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_a
     distance of the closed knob's centre, the EE target moves along the EE's z (the axis the
     frictionless pads cannot hold) onto the centre's place on it, by at most 3 cm; nothing
     else changes, and nothing changes with the gripper open, far from the knob, on a bar, or
-    with the setting 0 (the default)."""
+    with the setting 0 (the default is 0.08)."""
     from openheart.rotations import quat_to_matrix
     from planner.observations import ARM_Q_IN_JOINTS
     from planner.pull_assist import KNOB_CENTRE_SHIFT_MAX_M
@@ -318,9 +318,9 @@ def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_a
     bar = _box(tuple(centre - bar_half), tuple(centre + bar_half))  # type: ignore[arg-type]
     assist.reset(perception(bar))
     assert assist(c, s) is c
-    default = PullAssist()
-    default.reset(perception(knob))
-    assert default(c, s) is c and PullAssistConfig().knob_centre_m == 0.0
+    off = PullAssist(PullAssistConfig(knob_centre_m=0.0))
+    off.reset(perception(knob))
+    assert off(c, s) is c and PullAssistConfig().knob_centre_m == 0.08
     # The EE farther from the knob than knob_centre_m, and no motion of the handle known: unchanged.
     away = PullAssist(PullAssistConfig(knob_centre_m=0.005))
     away.reset(perception(knob))
