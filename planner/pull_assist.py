@@ -93,9 +93,9 @@ class PullAssistConfig:
         the grasp's free axis (the EE's z: across the fingers' closing axis and the approach)
         is set to the closed knob centre's, while the EE is within this distance [m] of that
         centre, or the handle's motion runs across that axis (a side door's or a drawer's knob
-        keeps its height, a flap's its lateral place); 0: off (stage 31's default: 0.08). The fingers' pads are 24 mm tall
-        and frictionless: a knob's round head pinched 15 mm off its centre is squeezed out of
-        them as the pull starts (docs/planner.md, "Stage 31").
+        keeps its height, a flap's its lateral place); 0: off. The fingers' pads are 24 mm
+        tall and frictionless: a knob's round head pinched 15 mm off its centre is squeezed out
+        of them as the pull starts (docs/planner.md, "Stage 31").
     knob_centre_along_hinge: ... and only where the planner's alpha (passed to the call) puts the
         hinge axis along that free axis (cosine at least ``KNOB_CENTRE_HINGE_COS``): a revolute
         part's handle keeps its place along the hinge axis, so a side door's knob pinched across
