@@ -25,14 +25,19 @@ points out of the closed panel):
   Kemp's door opening) without knowing the kind of joint;
 * while that motion goes on, a command to let go is held back for up to
   :attr:`PullAssistConfig.hold_steps` steps (3 s) and the pull continues along the motion: the
-  student lets go of parts that still swing open.
+  student lets go of parts that still swing open;
+* on a knob, while the gripper is commanded closed, the EE target is moved along the axis the
+  frictionless pads cannot hold (across their closing axis and the approach) onto the closed
+  knob's centre, where the actor's alpha says the knob keeps its place along that axis
+  (:attr:`PullAssistConfig.knob_centre_m`): the student closes on knobs up to 1.5 cm off their
+  centre, and a round head pinched that far off is squeezed out of the 24 mm pads.
 
-It reads only what the planner observes (the robot's state and the closed object's cuboids),
-so it is deployable. It is not part of the paper's method; the learned planner runs it by
-default (:func:`openheart.planners.make_planner`, ``openheart eval``, ``openheart run``; off
-with ``--no-pull-assist``), because with it the committed checkpoint opens more of the test
-objects on the legged robot (docs/planner.md, "Stage 28" and "Stage 29"). The planner's
-observation still records the student's own action.
+It reads only what the planner observes (the robot's state, the closed object's cuboids and
+the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
+planner runs it by default (:func:`openheart.planners.make_planner`, ``openheart eval``,
+``openheart run``; off with ``--no-pull-assist``), because with it the committed checkpoint
+opens more of the test objects on the legged robot (docs/planner.md, "Stage 28", "Stage 29"
+and "Stage 31"). The planner's observation still records the student's own action.
 """
 
 from __future__ import annotations
