@@ -4,6 +4,7 @@ toward the way the handle moves."""
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -272,6 +273,33 @@ def test_a_fast_swing_shortens_the_lead() -> None:
         PullAssistConfig(speed_max_mps=-1.0)
 
 
+#: Half extents of a 40 mm knob on the panel of :func:`_knob_scene`.
+KNOB_HALF = np.array([0.01, 0.02, 0.02])
+
+
+def _knob_scene(
+    base: np.ndarray,
+) -> tuple[RobotState, np.ndarray, np.ndarray, np.ndarray, Callable[[np.ndarray], ObjectPerception]]:
+    """The robot at ``base``; its EE (world), the EE's z (the pads' free axis, world); a knob
+    centre 10 mm below the EE along that axis and 30 mm ahead of it in x; and the perception of a
+    handle (corners) on the panel behind it."""
+    from openheart.rotations import quat_to_matrix
+    from planner.observations import ARM_Q_IN_JOINTS
+
+    s = _state(base)
+    probe = PullAssist()
+    ee = probe.ee_world(s)
+    _, r_b = probe.kin.fk(s.joint_pos[ARM_Q_IN_JOINTS[:6]])
+    free = quat_to_matrix(s.base_quat_xyzw) @ r_b[:, 2]
+    centre = ee - 0.01 * free + np.array([0.03, 0.0, 0.0])
+    panel = _box((centre[0] + 0.01, -0.6, 0.2), (centre[0] + 0.03, 0.4, 1.2))
+
+    def perception(handle: np.ndarray) -> ObjectPerception:
+        return ObjectPerception(handle, panel, base, s.base_quat_xyzw)
+
+    return s, ee, free, centre, perception
+
+
 def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_axis() -> None:
     """knob_centre_m: while the gripper is commanded closed on a knob and the EE is within that
     distance of the closed knob's centre, the EE target moves along the EE's z (the axis the
@@ -279,23 +307,11 @@ def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_a
     else changes, and nothing changes with the gripper open, far from the knob, on a bar, or
     with the setting 0 (the default is 0.08)."""
     from openheart.rotations import quat_to_matrix
-    from planner.observations import ARM_Q_IN_JOINTS
     from planner.pull_assist import KNOB_CENTRE_SHIFT_MAX_M
 
     base = np.array([-0.6, -0.2, 0.33])
-    s = _state(base)
-    probe = PullAssist(PullAssistConfig(knob_centre_m=0.05))
-    ee = probe.ee_world(s)
-    _, r_b = probe.kin.fk(s.joint_pos[ARM_Q_IN_JOINTS[:6]])
-    free = quat_to_matrix(s.base_quat_xyzw) @ r_b[:, 2]
-    # A 40 mm knob 10 mm below the EE (along its z), its front 10 mm ahead of the EE; the panel behind it.
-    centre = ee - 0.01 * free + np.array([0.03, 0.0, 0.0])
-    knob_half = np.array([0.01, 0.02, 0.02])
-    knob = _box(tuple(centre - knob_half), tuple(centre + knob_half))  # type: ignore[arg-type]
-    panel = _box((centre[0] + 0.01, -0.6, 0.2), (centre[0] + 0.03, 0.4, 1.2))
-
-    def perception(handle: np.ndarray) -> ObjectPerception:
-        return ObjectPerception(handle, panel, base, s.base_quat_xyzw)
+    s, ee, free, centre, perception = _knob_scene(base)
+    knob = _box(tuple(centre - KNOB_HALF), tuple(centre + KNOB_HALF))  # type: ignore[arg-type]
 
     lead = np.array([0.0, 0.004, 0.002])
     assist = PullAssist(PullAssistConfig(knob_centre_m=0.05))
@@ -338,3 +354,27 @@ def test_a_grasp_on_a_knob_is_moved_onto_the_knob_centre_along_the_grasps_free_a
         assert (a(c, s, alpha) is not c) == moved_it
     with pytest.raises(ConfigError, match="knob_centre_m"):
         PullAssistConfig(knob_centre_m=-0.01)
+
+
+def test_far_from_the_knob_the_grasp_is_centred_only_while_the_handle_moves_across_the_free_axis() -> None:
+    """Beyond knob_centre_m of the closed knob the centring goes on while the handle's last motion
+    in this grasp runs across the pads' free axis (a side door's knob keeping its height), not
+    where it runs along it (a flap's knob rising with the flap)."""
+    base = np.array([-0.6, -0.2, 0.33])
+    _, _, free, centre, perception = _knob_scene(base)
+    knob = _box(tuple(centre - KNOB_HALF), tuple(centre + KNOB_HALF))  # type: ignore[arg-type]
+    assert abs(free[2]) > 0.9
+    lead = np.array([0.0, 0.004, 0.002])
+    for motion, centred in ((np.array([-0.6, 0.8, 0.0]), True), (np.array([-0.6, 0.0, 0.8]), False)):
+        assist = PullAssist(PullAssistConfig(window_steps=3, knob_centre_m=0.04))
+        assist.reset(perception(knob))
+        s = _state(base)
+        for _ in range(assist.config.settle_steps):  # closing on the knob, at it: centred
+            c = _command(assist, s, 0.01 * NORMAL)
+            assert assist(c, s) is not c
+        for k in range(8):  # the held handle comes out along motion, 1 cm a step
+            s = _state(base + 0.01 * k * motion)
+            assist(_command(assist, s, 0.02 * NORMAL), s)
+        assert float(np.linalg.norm(assist.ee_world(s) - centre)) > 0.05
+        c = _command(assist, s, lead)
+        assert (assist(c, s) is not c) == centred
