@@ -28,7 +28,7 @@ trunk orientation   roll = pitch = 0, integrated yaw       400    40    100
 EE position         command, heading frame -> world        900    60    10
 EE orientation      command, heading frame -> world        400    40    1
 leg posture         nominal stance joints                  100    20    1e-3
-arm posture         folded arm joints                      25     10    0.05
+arm posture         folded arm joints (see grasp_wrist_yaw) 25    10    0.05
 joint torques       0                                      -      -     1e-5 / [N m]^2
 contact forces      0 (tangential: extra 1e-4)             -      -     1e-6 / [N]^2
 ==================  =====================================  =====  ====  ======
@@ -50,6 +50,7 @@ import placo
 from controllers.gait import GaitConfig, TrotScheduler, foothold, swing_reference
 from controllers.gripper import GripperConfig, gripper_force
 from openheart.contracts import N_ACTUATORS, Command, JointCommand, RobotState
+from openheart.errors import ConfigError
 from openheart.rotations import rot_z, yaw_of_quat
 from openheart.world import PHYSICS_DT_S
 from robots import spec
@@ -63,6 +64,8 @@ _MAX_BASE_VEL = np.array([1.0, 0.6, 1.5])
 _ACT_IN_JOINTS = np.array([spec.JOINT_NAMES.index(n) for n in spec.ACTUATOR_NAMES])
 _LEFT_FINGER_ACT = spec.ACTUATOR_NAMES.index("left_finger")
 _LEFT_FINGER_JOINT = spec.JOINT_NAMES.index("left_finger")
+_FOREARM_ROLL_JOINT = spec.JOINT_NAMES.index("forearm_roll")
+_WRIST_ROTATE_JOINT = spec.JOINT_NAMES.index("wrist_rotate")
 
 
 @dataclass(frozen=True)
@@ -122,6 +125,15 @@ class WbcConfig:
         ee_force_vertical: whether the estimate has a vertical component. Off by default: handle
             forces while pulling are mostly horizontal, and a vertical estimate against a rigid
             handle feeds back through the contact (the arm pushes down harder the more it is blocked).
+        grasp_wrist_yaw: while the gripper is commanded closed on a horizontal pinch (the EE's z,
+            the pads' free axis, within ``grasp_wrist_cos`` of vertical when the close began), the
+            arm posture asks for ``wrist_rotate`` at +-90 degrees (the side it was on) and
+            ``forearm_roll`` at the rest of their sum. Near a straight wrist the two turn about one
+            axis, so the EE stays where it is while ``wrist_angle``'s axis turns upright: the EE's
+            yaw, which a side door turns a pinched knob by, is then driven by the wrist rather
+            than by the waist alone, whose azimuth runs the other way as the part swings toward
+            its hinge (``docs/planner.md``, "Stage 32").
+        grasp_wrist_cos: see ``grasp_wrist_yaw``.
         gait, gripper: sub-configurations.
     """
 
@@ -153,8 +165,14 @@ class WbcConfig:
     ee_force_decay_s: float = 0.2
     ee_force_leak_s: float = 2.0
     ee_force_vertical: bool = False
+    grasp_wrist_yaw: bool = False
+    grasp_wrist_cos: float = 0.85
     gait: GaitConfig = field(default_factory=GaitConfig)
     gripper: GripperConfig = field(default_factory=GripperConfig)
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.grasp_wrist_cos <= 1.0:
+            raise ConfigError(f"grasp_wrist_cos {self.grasp_wrist_cos}: in [0, 1]")
 
 
 @dataclass(frozen=True)
@@ -227,6 +245,7 @@ class WholeBodyQP:
         self._ee_ref_R: np.ndarray | None = None
         self._ee_force_est = np.zeros(3)
         self._omega_body = np.zeros(3)
+        self._wrist_side = 0.0
 
     # -- construction ----------------------------------------------------------------
     def _build_solver(self, q0: np.ndarray) -> None:
@@ -287,11 +306,13 @@ class WholeBodyQP:
         self._configure(self._ee_ori, "ee_orientation", cfg.ee_orientation)
 
         pose = spec.standing_pose().joints_rad
+        self._arm_pose = {n: pose[n] for n in spec.ARM_JOINT_NAMES}
         self._leg_posture = solver.add_joints_task()
         self._leg_posture.set_joints({n: pose[n] for n in spec.LEG_JOINT_NAMES})
         self._configure(self._leg_posture, "leg_posture", cfg.leg_posture)
         self._arm_posture = solver.add_joints_task()
-        self._arm_posture.set_joints({n: pose[n] for n in spec.ARM_JOINT_NAMES})
+        self._arm_target = dict(self._arm_pose)
+        self._arm_posture.set_joints(self._arm_target)
         self._configure(self._arm_posture, "arm_posture", cfg.arm_posture)
 
         self._ee_wrench = solver.add_external_wrench_contact(spec.EE_FRAME, "world")
@@ -341,6 +362,8 @@ class WholeBodyQP:
         self._ee_force_est = np.zeros(3)
         self._omega_body = np.zeros(3)
         self._last_good_command = Command.default()
+        self._wrist_side = 0.0
+        self._set_arm_target(self._arm_pose)
 
     def _sanitize(self, command: Command) -> Command:
         """The command to track: a non-finite one (or a degenerate quaternion) is rejected,
@@ -422,6 +445,38 @@ class WholeBodyQP:
             self._ee_wrench.w_ext = np.concatenate([f_ext, np.zeros(3)])
         else:
             self._ee_wrench.active = False
+
+    def _grasp_wrist(self, q: np.ndarray, command: Command) -> None:
+        """The arm posture's roll pair while a horizontal pinch is closed (``grasp_wrist_yaw``)."""
+        cfg = self.config
+        if not cfg.grasp_wrist_yaw:
+            return
+        if not command.gripper_close:
+            if self._wrist_side != 0.0:
+                self._set_arm_target(self._arm_pose)
+            self._wrist_side = 0.0
+            return
+        roll, rotate = float(q[7 + _FOREARM_ROLL_JOINT]), float(q[7 + _WRIST_ROTATE_JOINT])
+        if self._wrist_side == 0.0:
+            free_z = float(self._robot.get_T_world_frame(spec.EE_FRAME)[2, 2])
+            # NaN: the close began on a pinch that is not horizontal; keep the folded posture.
+            self._wrist_side = (1.0 if rotate >= 0.0 else -1.0) if abs(free_z) >= cfg.grasp_wrist_cos else math.nan
+        if math.isnan(self._wrist_side):
+            return
+        side = self._wrist_side * 0.5 * math.pi
+        target = dict(self._arm_pose)
+        target["wrist_rotate"] = side
+        target["forearm_roll"] = roll + rotate - side
+        self._set_arm_target(target)
+
+    def _set_arm_target(self, target: dict[str, float]) -> None:
+        self._arm_target = dict(target)
+        self._arm_posture.set_joints(self._arm_target)
+
+    @property
+    def arm_posture_target(self) -> dict[str, float]:
+        """The arm posture task's joint targets [rad] (the folded arm, or ``grasp_wrist_yaw``'s)."""
+        return dict(self._arm_target)
 
     @property
     def ee_force_estimate_world_n(self) -> np.ndarray:
@@ -516,6 +571,7 @@ class WholeBodyQP:
         self._stance = stance
 
         self._track_ee(q, v_world, R_wb, R_wh, command)
+        self._grasp_wrist(q, command)
 
         qd = v
         self._solver.extra_force = self._damping * qd + self._friction * np.tanh(qd / cfg.friction_smoothing_rad_s)

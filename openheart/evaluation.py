@@ -69,6 +69,9 @@ class EvalConfig:
     #: ``low_level="ideal"`` only: ``FIELD=VALUE`` overrides of the tracker's ``IdealConfig``
     #: (``--tracker-set``, :func:`openheart.overrides.apply_overrides`).
     tracker_set: tuple[str, ...] = ()
+    #: ``low_level="qp"`` only: ``FIELD=VALUE`` overrides of the whole-body QP's ``WbcConfig``
+    #: (``--controller-set``).
+    controller_set: tuple[str, ...] = ()
 
 
 @dataclass
@@ -101,6 +104,8 @@ class EpisodeResult:
     pull_assist_held: int | None = None
     #: ... steps whose EE target it moved onto a knob's centre (``PullAssistConfig.knob_centre_m``).
     pull_assist_centred: int | None = None
+    #: ... steps whose base command it turned back (``PullAssistConfig.back_x_m``).
+    pull_assist_backed: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
@@ -111,6 +116,7 @@ class EpisodeResult:
                 "pull_assist_steps": self.pull_assist_steps,
                 "pull_assist_held": self.pull_assist_held,
                 "pull_assist_centred": self.pull_assist_centred,
+                "pull_assist_backed": self.pull_assist_backed,
             }
         )
         return {
@@ -227,10 +233,12 @@ def run_episode(
     episode_s: float = EPISODE_S,
     trunk_blend: float = 1.0,
     tracker_set: tuple[str, ...] = (),
+    controller_set: tuple[str, ...] = (),
 ) -> EpisodeResult:
     """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
     ``trunk_blend``, ``tracker_set``: the idealised tracker's trunk limits and overrides
-    (``low_level="ideal"`` only, see :class:`EvalConfig`)."""
+    (``low_level="ideal"`` only), ``controller_set``: the whole-body QP's overrides
+    (``low_level="qp"`` only; see :class:`EvalConfig`)."""
     from planner.articulated import GraspContacts, JointIndex, alpha_now, xi_norm
     from planner.env import EnvConfig, push_excess, robot_weight_n, sample_start
 
@@ -258,7 +266,13 @@ def run_episode(
         q[0:2] = xy
         q[3:7] = Rotation.from_euler("z", yaw).as_quat()
         world.set_q_pinocchio(q)
-        ctrl = make_low_level(low_level)
+        if low_level == "qp":
+            from controllers.wbc import WbcConfig
+            from openheart.overrides import apply_overrides
+
+            ctrl = make_low_level(low_level, config=apply_overrides(WbcConfig(), controller_set, "controller"))
+        else:
+            ctrl = make_low_level(low_level)
         ctrl.reset(world.robot_state())
         model, data = world.model, world.data
         get_state = world.robot_state
@@ -335,6 +349,7 @@ def run_episode(
         res.pull_assist_steps = int(assist.active_steps)
         res.pull_assist_held = int(assist.held_releases)
         res.pull_assist_centred = int(assist.centred_steps)
+        res.pull_assist_backed = int(assist.backed_steps)
     return res
 
 
@@ -569,7 +584,9 @@ def _worker_run(job: tuple[int, int]) -> EpisodeResult:
 
 def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> EpisodeResult:
     seed = episode_seed(cfg.seed, i, e)
-    res = run_episode(obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend, cfg.tracker_set)
+    res = run_episode(
+        obj, planner, cfg.low_level, seed, cfg.episode_s, cfg.trunk_blend, cfg.tracker_set, cfg.controller_set
+    )
     res.episode, res.seed = e, seed
     return res
 

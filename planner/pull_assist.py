@@ -30,7 +30,11 @@ points out of the closed panel):
   frictionless pads cannot hold (across their closing axis and the approach) onto the closed
   knob's centre, where the actor's alpha says the knob keeps its place along that axis
   (:attr:`PullAssistConfig.knob_centre_m`): the student closes on knobs up to 1.5 cm off their
-  centre, and a round head pinched that far off is squeezed out of the 24 mm pads.
+  centre, and a round head pinched that far off is squeezed out of the 24 mm pads;
+* while the gripper is commanded closed and the EE has come nearer the base than
+  :attr:`PullAssistConfig.back_x_m` along the heading, the base is commanded back: the student
+  walks back slowly while it pulls (about 6 cm/s), and a part that opens toward the robot then
+  pulls the EE in against the arm's own base, where the waist runs out of torque and reach.
 
 It reads only what the planner observes (the robot's state, the closed object's cuboids and
 the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
@@ -43,7 +47,7 @@ and "Stage 31"). The planner's observation still records the student's own actio
 from __future__ import annotations
 
 from collections import deque
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -106,6 +110,12 @@ class PullAssistConfig:
         part's handle keeps its place along the hinge axis, so a side door's knob pinched across
         the fingers' height stays at its height, and a flap's pinched the same way does not.
         Without an alpha it is not asked.
+    back_x_m: while the gripper is commanded closed and the measured EE is nearer the base than
+        this along its x [m], the base velocity command's forward part is set to at most
+        ``-back_gain_per_s`` times the shortfall (at most ``back_max_mps`` back); 0: off
+        (docs/planner.md, "Stage 32").
+    back_gain_per_s: see ``back_x_m`` [1/s].
+    back_max_mps: see ``back_x_m`` [m/s].
     """
 
     lead_min_m: float = 0.05
@@ -121,6 +131,9 @@ class PullAssistConfig:
     speed_max_mps: float = 0.0
     knob_centre_m: float = 0.08
     knob_centre_along_hinge: bool = True
+    back_x_m: float = 0.0
+    back_gain_per_s: float = 2.0
+    back_max_mps: float = 0.3
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -141,6 +154,13 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist speed_max_mps {self.speed_max_mps}: >= 0")
         if self.knob_centre_m < 0.0:
             raise ConfigError(f"pull assist knob_centre_m {self.knob_centre_m}: >= 0")
+        if not 0.0 <= self.back_x_m <= 1.0:
+            raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
+        if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
+            raise ConfigError(
+                f"pull assist back_gain_per_s {self.back_gain_per_s} / back_max_mps {self.back_max_mps}:"
+                " > 0 and in (0, 1] m/s"
+            )
 
 
 class PullAssist:
@@ -149,6 +169,8 @@ class PullAssist:
     Attributes:
         active_steps: steps of the episode whose command it changed.
         held_releases: steps of the episode whose "open" command it held back.
+        centred_steps: steps of the episode whose EE target it moved onto a knob's centre.
+        backed_steps: steps of the episode whose base command it turned back (``back_x_m``).
     """
 
     control_dt_s = 0.02
@@ -167,6 +189,7 @@ class PullAssist:
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
+        self.backed_steps = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
@@ -179,6 +202,7 @@ class PullAssist:
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
+        self.backed_steps = 0
 
     def ee_world(self, state: RobotState) -> np.ndarray:
         p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
@@ -191,9 +215,27 @@ class PullAssist:
         out = self._assist(cmd, state)
         if not out.gripper_close:
             self._grasp_motion = None
-        elif self.config.knob_centre_m > 0.0 and self._knob_centre is not None:
-            return self._centred(out, state, alpha_b)
+            return out
+        if self.config.knob_centre_m > 0.0 and self._knob_centre is not None:
+            out = self._centred(out, state, alpha_b)
+        if self.config.back_x_m > 0.0:
+            out = self._backed(out, state)
         return out
+
+    def _backed(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with the base sent back while the EE is pulled in near the base (``back_x_m``)."""
+        cfg = self.config
+        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        short = cfg.back_x_m - float(p_b[0])
+        if short <= 0.0:
+            return cmd
+        vx = -min(cfg.back_max_mps, cfg.back_gain_per_s * short)
+        if float(cmd.base_vel[0]) <= vx:
+            return cmd
+        self.backed_steps += 1
+        base_vel = np.array(cmd.base_vel, dtype=float)
+        base_vel[0] = vx
+        return replace(cmd, base_vel=base_vel)
 
     def _centred(self, cmd: Command, state: RobotState, alpha_b: np.ndarray | None) -> Command:
         """``cmd`` with its EE target moved along the grasp's free axis onto the knob centre."""

@@ -54,6 +54,13 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="--low-level ideal only: override fields of the tracker's IdealConfig, e.g. trot_sway_vel_mps=0.04,0.09",
     )
     p.add_argument(
+        "--controller-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="--low-level qp only: override fields of the whole-body QP's WbcConfig, e.g. grasp_wrist_yaw=false",
+    )
+    p.add_argument(
         "--no-envelope",
         action="store_true",
         help="send the learned planner's base-velocity command without its training clip and slew",
@@ -133,6 +140,17 @@ def _eval(args: argparse.Namespace) -> int:
             apply_overrides(IdealConfig(), args.tracker_set, "tracker")  # refused before any episode
         except _ConfigError as e:
             raise SystemExit(str(e)) from e
+    if args.controller_set:
+        from controllers.wbc import WbcConfig
+        from openheart.errors import ConfigError as _ConfigError
+        from openheart.overrides import apply_overrides
+
+        if args.low_level != "qp":
+            raise SystemExit("--controller-set applies to --low-level qp only")
+        try:
+            apply_overrides(WbcConfig(), args.controller_set, "controller")  # refused before any episode
+        except _ConfigError as e:
+            raise SystemExit(str(e)) from e
     cfg = EvalConfig(
         split=args.split,
         episodes=args.episodes,
@@ -142,6 +160,7 @@ def _eval(args: argparse.Namespace) -> int:
         seed=args.seed,
         trunk_blend=0.0 if args.trunk_limits == "loose" else 1.0,
         tracker_set=tuple(args.tracker_set),
+        controller_set=tuple(args.controller_set),
     )
     if args.planner in ("scripted", "teacher", "teacher-regrasp"):
         if (
@@ -224,6 +243,8 @@ def _eval(args: argparse.Namespace) -> int:
         out["checkpoint"] = _shown(ckpt)
     if args.tracker_set:
         out["tracker_set"] = list(args.tracker_set)
+    if args.controller_set:
+        out["controller_set"] = list(args.controller_set)
     text = json.dumps(out, indent=None if args.json else 2)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)

@@ -12,6 +12,7 @@ from controllers.kinematics import ee_pose_heading
 from controllers.simloop import SimLoop
 from controllers.wbc import WbcConfig, WholeBodyQP
 from openheart.contracts import Command, LowLevelController
+from openheart.errors import ConfigError
 from openheart.lowlevel import make_low_level
 from robots import spec
 
@@ -148,3 +149,63 @@ def test_trunk_follows_a_forward_velocity_step_quickly() -> None:
     assert not r["fell"]
     assert r["rise_s"] < 0.4  # measured 0.15 s; the idealised tracker's 3 m/s^2 assumes this
     assert r["acc"] > 1.5
+
+
+def _roll_pair(q: np.ndarray) -> tuple[float, float]:
+    return float(q[7 + spec.JOINT_NAMES.index("forearm_roll")]), float(q[7 + spec.JOINT_NAMES.index("wrist_rotate")])
+
+
+def test_grasp_wrist_yaw_turns_the_wrists_bending_axis_upright_on_a_horizontal_pinch() -> None:
+    """While a horizontal pinch is closed, the arm posture asks for wrist_rotate at +-90 degrees and
+    forearm_roll at the rest of their sum; with the gripper open, or on a vertical pinch, the
+    folded arm; off, never."""
+    pinch_pos = np.array([0.45, 0.0, 0.48])  # a straight wrist, fingers closing sideways
+    horizontal, vertical = np.array([0.0, 0.0, 0.0, 1.0]), Rotation.from_euler("x", np.pi / 2).as_quat()
+    folded = {n: spec.standing_pose().joints_rad[n] for n in spec.ARM_JOINT_NAMES}
+    on = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=True)))
+    on.reset()
+    for _ in range(250):
+        on.step(_cmd(pinch_pos, horizontal))
+    ctrl = on.controller
+    assert isinstance(ctrl, WholeBodyQP)
+    assert ctrl.arm_posture_target == pytest.approx(folded)
+    on.step(_cmd(pinch_pos, horizontal, close=True))
+    roll, rotate = _roll_pair(on.world.q_pinocchio())
+    target = ctrl.arm_posture_target
+    assert abs(target["wrist_rotate"]) == pytest.approx(np.pi / 2)
+    assert target["forearm_roll"] + target["wrist_rotate"] == pytest.approx(roll + rotate, abs=0.01)
+    for _ in range(500):
+        rec = on.step(_cmd(pinch_pos, horizontal, close=True))
+    roll, rotate = _roll_pair(on.world.q_pinocchio())
+    assert abs(rotate) == pytest.approx(np.pi / 2, abs=0.15)  # the wrist turned over ...
+    assert rec.ee_err_m < 0.01 and rec.ee_err_rad < 0.05  # ... with the EE held where it was
+    on.step(_cmd(pinch_pos, horizontal))
+    assert ctrl.arm_posture_target == pytest.approx(folded)
+    for _ in range(750):
+        on.step(_cmd(pinch_pos, vertical))
+    on.step(_cmd(pinch_pos, vertical, close=True))
+    assert ctrl.arm_posture_target == pytest.approx(folded)
+    off = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=False)))
+    off.reset()
+    off.step(_cmd(pinch_pos, horizontal, close=True))
+    assert off.controller.arm_posture_target == pytest.approx(folded)  # type: ignore[attr-defined]
+    with pytest.raises(ConfigError, match="grasp_wrist_cos"):
+        WbcConfig(grasp_wrist_cos=1.5)
+
+
+def test_grasp_wrist_yaw_holds_the_pinch_against_a_yaw_torque() -> None:
+    """A part turning about a vertical hinge turns a horizontal pinch about its free axis: with the
+    wrist's bending axis upright the EE keeps its yaw under a 4 N m torque about the vertical (the
+    folded wrist, whose yaw rests on the waist and a near-singular roll pair, is turned over)."""
+    loop = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=True)))
+    loop.reset()
+    cmd = _cmd(np.array([0.45, 0.0, 0.48]), np.array([0.0, 0.0, 0.0, 1.0]), close=True)
+    for _ in range(750):
+        loop.step(cmd)
+    body = loop.ee_body()
+    errs = []
+    for _ in range(750):
+        loop.world.data.xfrc_applied[body, 3:] = [0.0, 0.0, 4.0]
+        errs.append(loop.step(cmd).ee_err_rad)
+    assert not loop.fell
+    assert np.mean(errs[-250:]) < 0.5

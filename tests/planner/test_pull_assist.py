@@ -378,3 +378,36 @@ def test_far_from_the_knob_the_grasp_is_centred_only_while_the_handle_moves_acro
         assert float(np.linalg.norm(assist.ee_world(s) - centre)) > 0.05
         c = _command(assist, s, lead)
         assert (assist(c, s) is not c) == centred
+
+
+def test_a_grasp_pulled_in_near_the_base_sends_the_base_back() -> None:
+    """back_x_m: while the gripper is closed and the EE is nearer the base than back_x_m along
+    its x, the base command goes back in proportion to the shortfall (capped); open, far enough,
+    already backing faster or off, the command passes unchanged."""
+    probe = PullAssist()
+    s = _state(np.array([-0.6, -0.2, 0.33]))
+    x_ee = float(probe.kin.fk(s.joint_pos[:6] * 0.0)[0][0])
+    cfg = PullAssistConfig(back_x_m=x_ee + 0.05, back_gain_per_s=2.0, back_max_mps=0.3)
+    assist = PullAssist(cfg)
+    assist.reset(_perception())
+
+    def sent(vx: float, close: bool = True, a: PullAssist = assist) -> Command:
+        c = _command(a, s, 0.01 * NORMAL, close)
+        return a(dataclasses.replace(c, base_vel=np.array([vx, 0.05, 0.1])), s)
+
+    out = sent(0.2)
+    assert out.base_vel == pytest.approx([-0.1, 0.05, 0.1])  # 2 /s x 5 cm short; vy and yaw kept
+    assert assist.backed_steps == 1
+    assert sent(-0.25).base_vel[0] == pytest.approx(-0.25)  # already going back faster
+    assert sent(0.2, close=False).base_vel[0] == pytest.approx(0.2)
+    assert assist.backed_steps == 1
+    capped = PullAssist(dataclasses.replace(cfg, back_x_m=x_ee + 0.3))
+    capped.reset(_perception())
+    assert sent(0.0, a=capped).base_vel[0] == pytest.approx(-0.3)
+    for far in (PullAssist(dataclasses.replace(cfg, back_x_m=x_ee - 0.01)), PullAssist(PullAssistConfig(back_x_m=0.0))):
+        far.reset(_perception())
+        assert sent(0.2, a=far).base_vel[0] == pytest.approx(0.2)
+        assert far.backed_steps == 0
+    for bad in ({"back_x_m": -0.1}, {"back_x_m": 1.5}, {"back_gain_per_s": 0.0}, {"back_max_mps": 2.0}):
+        with pytest.raises(ConfigError, match="back_"):
+            PullAssistConfig(**bad)  # type: ignore[arg-type]
