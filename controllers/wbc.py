@@ -28,7 +28,7 @@ trunk orientation   roll = pitch = 0, integrated yaw       400    40    100
 EE position         command, heading frame -> world        900    60    10
 EE orientation      command, heading frame -> world        400    40    1
 leg posture         nominal stance joints                  100    20    1e-3
-arm posture         folded arm joints (see grasp_wrist_yaw) 25    10    0.05
+arm posture         folded arm (see grasp_wrist_yaw)       25     10    0.05
 joint torques       0                                      -      -     1e-5 / [N m]^2
 contact forces      0 (tangential: extra 1e-4)             -      -     1e-6 / [N]^2
 ==================  =====================================  =====  ====  ======
@@ -165,7 +165,7 @@ class WbcConfig:
     ee_force_decay_s: float = 0.2
     ee_force_leak_s: float = 2.0
     ee_force_vertical: bool = False
-    grasp_wrist_yaw: bool = False
+    grasp_wrist_yaw: bool = True
     grasp_wrist_cos: float = 0.85
     gait: GaitConfig = field(default_factory=GaitConfig)
     gripper: GripperConfig = field(default_factory=GripperConfig)

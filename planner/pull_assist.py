@@ -131,7 +131,7 @@ class PullAssistConfig:
     speed_max_mps: float = 0.0
     knob_centre_m: float = 0.08
     knob_centre_along_hinge: bool = True
-    back_x_m: float = 0.0
+    back_x_m: float = 0.4
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
 

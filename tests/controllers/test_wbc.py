@@ -185,6 +185,7 @@ def test_grasp_wrist_yaw_turns_the_wrists_bending_axis_upright_on_a_horizontal_p
         on.step(_cmd(pinch_pos, vertical))
     on.step(_cmd(pinch_pos, vertical, close=True))
     assert ctrl.arm_posture_target == pytest.approx(folded)
+    assert WbcConfig().grasp_wrist_yaw  # the default
     off = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=False)))
     off.reset()
     off.step(_cmd(pinch_pos, horizontal, close=True))

@@ -47,6 +47,15 @@ def test_eval_refuses_a_bad_tracker_setting_and_one_for_the_legged_robot() -> No
     assert r.returncode != 0 and "--low-level ideal" in r.stderr
 
 
+def test_eval_refuses_a_bad_controller_setting_and_one_for_another_low_level() -> None:
+    r = _run("eval", "--controller-set", "grasp_wrist=1", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "grasp_wrist_yaw" in r.stderr  # names the fields it knows
+    r = _run("eval", "--controller-set", "grasp_wrist_cos=2", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "grasp_wrist_cos" in r.stderr
+    r = _run("eval", "--low-level", "ideal", "--controller-set", "grasp_wrist_yaw=false", "--episodes", "1", "--json")
+    assert r.returncode != 0 and "--low-level qp" in r.stderr
+
+
 def test_eval_compare_reads_two_reports_and_refuses_a_broken_one(tmp_path) -> None:
     row = {"object": "test_00_left_bar", "direction": "left", "episode": 0, "seed": 0}
     (tmp_path / "a.json").write_text(json.dumps({"per_episode": [{**row, "success": False}]}))

@@ -183,6 +183,8 @@ def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: 
     planner.pull_assist = PullAssist()
     rec = run_episode(obj, planner, "ideal", seed=0, episode_s=0.1).record()
     assert rec["pull_assist_steps"] == 0  # 0.1 s: no grasp yet
+    with pytest.raises(ConfigError, match="grasp_wrist_cos"):  # the QP's overrides reach the episode
+        run_episode(obj, planner, "qp", seed=0, episode_s=0.02, controller_set=("grasp_wrist_cos=2",))
     with pytest.raises(SystemExit, match="follow_weight"):
         main(["eval", "--pull-assist", "follow_weight=2", "--objects", "1", "--episodes", "1"])
     with pytest.raises(SystemExit, match="expected FIELD=VALUE"):
