@@ -40,8 +40,8 @@ It reads only what the planner observes (the robot's state, the closed object's 
 the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
 planner runs it by default (:func:`openheart.planners.make_planner`, ``openheart eval``,
 ``openheart run``; off with ``--no-pull-assist``), because with it the committed checkpoint
-opens more of the test objects on the legged robot (docs/planner.md, "Stage 28", "Stage 29"
-and "Stage 31"). The planner's observation still records the student's own action.
+opens more of the test objects on the legged robot (docs/planner.md, "Stage 28", "Stage 29",
+"Stage 31" and "Stage 32"). The planner's observation still records the student's own action.
 """
 
 from __future__ import annotations
