@@ -32,7 +32,7 @@ points out of the closed panel):
   (:attr:`PullAssistConfig.knob_centre_m`): the student closes on knobs up to 1.5 cm off their
   centre, and a round head pinched that far off is squeezed out of the 24 mm pads;
 * while the gripper is commanded closed and the EE has come nearer the base than
-  :attr:`PullAssistConfig.back_x_m` along the heading, the base is commanded back: the student
+  :attr:`PullAssistConfig.back_x_m` along the base's x, the base is commanded back: the student
   walks back slowly while it pulls (about 6 cm/s), and a part that opens toward the robot then
   pulls the EE in against the arm's own base, where the waist runs out of torque and reach.
 
@@ -167,7 +167,7 @@ class PullAssist:
     """:mod:`planner.pull_assist`'s filter for one robot; :meth:`reset` at every episode start.
 
     Attributes:
-        active_steps: steps of the episode whose command it changed.
+        active_steps: steps of the episode on which it set a held pull's lead or held a release back.
         held_releases: steps of the episode whose "open" command it held back.
         centred_steps: steps of the episode whose EE target it moved onto a knob's centre.
         backed_steps: steps of the episode whose base command it turned back (``back_x_m``).
