@@ -131,26 +131,12 @@ def _eval(args: argparse.Namespace) -> int:
         raise SystemExit("--workers and --episodes must be >= 1")
     if args.tracker_set:
         from controllers.ideal import IdealConfig
-        from openheart.errors import ConfigError as _ConfigError
-        from openheart.overrides import apply_overrides
 
-        if args.low_level != "ideal":
-            raise SystemExit("--tracker-set applies to --low-level ideal only")
-        try:
-            apply_overrides(IdealConfig(), args.tracker_set, "tracker")  # refused before any episode
-        except _ConfigError as e:
-            raise SystemExit(str(e)) from e
+        _check_overrides(IdealConfig(), args.tracker_set, "tracker", args.low_level, "ideal")
     if args.controller_set:
         from controllers.wbc import WbcConfig
-        from openheart.errors import ConfigError as _ConfigError
-        from openheart.overrides import apply_overrides
 
-        if args.low_level != "qp":
-            raise SystemExit("--controller-set applies to --low-level qp only")
-        try:
-            apply_overrides(WbcConfig(), args.controller_set, "controller")  # refused before any episode
-        except _ConfigError as e:
-            raise SystemExit(str(e)) from e
+        _check_overrides(WbcConfig(), args.controller_set, "controller", args.low_level, "qp")
     cfg = EvalConfig(
         split=args.split,
         episodes=args.episodes,
@@ -304,3 +290,16 @@ def _compare(args: argparse.Namespace) -> int:
             f"{r['gained']:6d} {r['lost']:5d} {r['mcnemar_p']:9.3f}"
         )
     return 0
+
+
+def _check_overrides(cfg: object, items: list[str], what: str, low_level: str, needs: str) -> None:
+    """Refuse ``--{what}-set`` items before any episode: a wrong low level, or a bad FIELD=VALUE."""
+    from openheart.errors import ConfigError
+    from openheart.overrides import apply_overrides
+
+    if low_level != needs:
+        raise SystemExit(f"--{what}-set applies to --low-level {needs} only")
+    try:
+        apply_overrides(cfg, items, what)
+    except ConfigError as e:
+        raise SystemExit(str(e)) from e
