@@ -75,7 +75,10 @@ class PullAssistConfig:
     settle_steps: the gripper command must have been "close" more than this many steps before
         a pull counts as held.
     settle_mps: ... and the fingers must close no faster than this [m/s] (from open they take
-        0.3-0.5 s to close on a handle).
+        0.3-0.5 s to close on a handle, at 0.1-0.16 m/s near the end). A handle that swings
+        open jiggles the closed fingers by up to about 1 mm a step (0.03-0.06 m/s); below 0.1
+        that still counts as held (0.02 until "Stage 33" ended the hold at every jiggle, so a
+        student letting go of a swinging bar was not held back).
     hold_finger_min_m: ... and stop farther apart than this [m]. The fingers' closed stop on
         the tracker is 17 mm apart (``controllers.ideal``), and on the legged robot a held
         U-handle reads 16 mm: as thin as the thinner grips (U-handles 12-24 mm), so the gap
@@ -120,7 +123,7 @@ class PullAssistConfig:
 
     lead_min_m: float = 0.05
     settle_steps: int = 10
-    settle_mps: float = 0.02
+    settle_mps: float = 0.1
     hold_finger_min_m: float = 0.0
     pass_below: float = 0.2
     outward_floor: float = 0.0

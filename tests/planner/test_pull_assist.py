@@ -242,6 +242,50 @@ def test_a_release_is_held_back_while_the_handle_still_comes_out() -> None:
         PullAssistConfig(hold_steps=-1)
 
 
+def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
+    """settle_mps: a handle that swings open jiggles the closed fingers by up to about a
+    millimetre a step (0.03-0.06 m/s, read on the legged robot); that still counts as held, so
+    a student letting go of the swinging part is held back. Fingers still closing from open
+    (0.1-0.16 m/s near the end of the close) do not count (docs/planner.md, "Stage 33")."""
+    assert PullAssistConfig().settle_mps == 0.1
+    cfg = PullAssistConfig(window_steps=3, hold_steps=4)
+    assist = PullAssist(cfg)
+    base = np.array([-0.6, -0.2, 0.33])
+    _held(assist, base)
+    motion = np.array([-0.6, 0.8, 0.0])
+    k = 0
+    for k in range(cfg.window_steps + 1):  # the handle comes out; the fingers jiggle 1 mm a step
+        s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.0005 * (k % 2))
+        out = assist(_command(assist, s, 0.02 * NORMAL), s)
+        assert out is not None and float(np.linalg.norm(_lead(assist, s, out))) >= cfg.lead_min_m - 1e-9
+    s = _state(base + 0.003 * (k + 1) * motion, finger_q=HOLD_Q + 0.0005 * ((k + 1) % 2))
+    out = assist(_command(assist, s, -0.02 * NORMAL, close=False), s)
+    assert out.gripper_close and assist.held_releases == 1
+    # The old bound (0.02 m/s) read the same jiggle as closing fingers: no pull, no hold.
+    strict = PullAssist(PullAssistConfig(window_steps=3, hold_steps=4, settle_mps=0.02))
+    _held(strict, base)
+    for k in range(cfg.window_steps + 1):
+        s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.0005 * (k % 2))
+        c = _command(strict, s, 0.02 * NORMAL)
+        if k > 0:
+            assert strict(c, s) is c
+        else:
+            strict(c, s)
+    s = _state(base + 0.003 * (k + 1) * motion, finger_q=HOLD_Q + 0.0005 * ((k + 1) % 2))
+    c = _command(strict, s, -0.02 * NORMAL, close=False)
+    assert strict(c, s) is c and strict.held_releases == 0
+    # Fingers closing at 0.15 m/s (3 mm a step) do not count as held.
+    closing = PullAssist(cfg)
+    _held(closing, base)
+    for k in range(cfg.window_steps + 1):
+        s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.02 - 0.0015 * k)
+        c = _command(closing, s, 0.02 * NORMAL)
+        if k > 0:
+            assert closing(c, s) is c
+        else:
+            closing(c, s)
+
+
 def test_the_eval_runs_the_assist_by_default(capsys: pytest.CaptureFixture[str]) -> None:
     """``openheart eval`` of the learned planner carries the assist unless --no-pull-assist, and
     its report says which (the config, or false)."""
