@@ -25,7 +25,9 @@ points out of the closed panel):
   Kemp's door opening) without knowing the kind of joint;
 * while that motion goes on, a command to let go is held back for up to
   :attr:`PullAssistConfig.hold_steps` steps (3 s) and the pull continues along the motion: the
-  student lets go of parts that still swing open;
+  student lets go of parts that still swing open. It passes once the EE is nearer the base
+  than :attr:`PullAssistConfig.hold_min_x_m`, where a hold whose handle has left the fingers
+  carries the EE on along its own motion;
 * on a knob, while the gripper is commanded closed, the EE target is moved along the axis the
   frictionless pads cannot hold (across their closing axis and the approach) onto the closed
   knob's centre, where the actor's alpha says the knob keeps its place along that axis
@@ -119,6 +121,10 @@ class PullAssistConfig:
         (docs/planner.md, "Stage 32").
     back_gain_per_s: see ``back_x_m`` [1/s].
     back_max_mps: see ``back_x_m`` [m/s].
+    hold_min_x_m: a held-back release passes once the measured EE is nearer the base than this
+        along its x [m]: no handle is pulled that far in while the base walks back
+        (``back_x_m``), but an EE whose handle has left the fingers is, as the hold carries it
+        on along its own motion, over the robot's back (docs/planner.md, "Stage 33"); 0: off.
     """
 
     lead_min_m: float = 0.05
@@ -137,6 +143,7 @@ class PullAssistConfig:
     back_x_m: float = 0.4
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
+    hold_min_x_m: float = 0.2
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -157,6 +164,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist speed_max_mps {self.speed_max_mps}: >= 0")
         if self.knob_centre_m < 0.0:
             raise ConfigError(f"pull assist knob_centre_m {self.knob_centre_m}: >= 0")
+        if not 0.0 <= self.hold_min_x_m <= 1.0:
+            raise ConfigError(f"pull assist hold_min_x_m {self.hold_min_x_m}: in [0, 1] m")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -329,6 +338,10 @@ class PullAssist:
         cfg = self.config
         ee = self.ee_world(state)
         m, _ = self._motion_out(ee)
+        if m is not None and cfg.hold_min_x_m > 0.0:
+            p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+            if float(p_b[0]) < cfg.hold_min_x_m:
+                m = None
         if m is None:
             self._moving_out, self._held = None, 0
             self._closed_steps = 0

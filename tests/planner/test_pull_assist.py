@@ -13,6 +13,7 @@ import pytest
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.rotations import rot_z, yaw_of_quat
+from planner.kinematics import arm_kinematics
 from planner.pull_assist import PullAssist, PullAssistConfig
 from robots import spec
 
@@ -284,6 +285,29 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
             assert closing(c, s) is c
         else:
             closing(c, s)
+
+
+def test_a_held_release_passes_once_the_ee_is_pulled_in_over_the_base() -> None:
+    """hold_min_x_m: a release held back while the EE moves out passes once the measured EE is
+    nearer the base than hold_min_x_m along its x (the handle gone, the hold carrying the EE on
+    over the robot's back; 0.2 by default); 0: never."""
+    assert PullAssistConfig().hold_min_x_m == 0.2
+    base = np.array([-0.6, -0.2, 0.33])
+    motion = np.array([-0.6, 0.8, 0.0])
+    arm_x = float(arm_kinematics().fk(np.zeros(6))[0][0])  # the test arm's EE, 0.56 m out
+    for limit, held in ((arm_x - 0.05, True), (arm_x + 0.05, False)):
+        assist = PullAssist(PullAssistConfig(window_steps=3, hold_steps=4, hold_min_x_m=limit))
+        _held(assist, base)
+        k = 0
+        for k in range(assist.config.window_steps + 1):
+            s = _state(base + 0.003 * k * motion)
+            assist(_command(assist, s, 0.02 * NORMAL), s)
+        s = _state(base + 0.003 * (k + 1) * motion)
+        c = _command(assist, s, -0.02 * NORMAL, close=False)
+        out = assist(c, s)
+        assert out.gripper_close is held and assist.held_releases == int(held)
+    with pytest.raises(ConfigError, match="hold_min_x_m"):
+        PullAssistConfig(hold_min_x_m=-0.1)
 
 
 def test_the_eval_runs_the_assist_by_default(capsys: pytest.CaptureFixture[str]) -> None:
