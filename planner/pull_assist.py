@@ -122,9 +122,9 @@ class PullAssistConfig:
     back_gain_per_s: see ``back_x_m`` [1/s].
     back_max_mps: see ``back_x_m`` [m/s].
     hold_min_x_m: a held-back release passes once the measured EE is nearer the base than this
-        along its x [m]: no handle is pulled that far in while the base walks back
-        (``back_x_m``), but an EE whose handle has left the fingers is, as the hold carries it
-        on along its own motion, over the robot's back (docs/planner.md, "Stage 33"); 0: off.
+        along its x [m]. No handle is pulled in that far while the base walks back
+        (``back_x_m``); an EE whose handle has left the fingers is, carried on along its own
+        motion by the hold, over the robot's back (docs/planner.md, "Stage 33"); 0: off.
     """
 
     lead_min_m: float = 0.05
@@ -336,12 +336,11 @@ class PullAssist:
         """``cmd`` kept closed, its EE target ``lead_min_m`` on along the handle's motion, while
         that motion goes on out of the panel; once it stops the student's "open" passes."""
         cfg = self.config
-        ee = self.ee_world(state)
+        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        ee = np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
         m, _ = self._motion_out(ee)
-        if m is not None and cfg.hold_min_x_m > 0.0:
-            p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
-            if float(p_b[0]) < cfg.hold_min_x_m:
-                m = None
+        if cfg.hold_min_x_m > 0.0 and float(p_b[0]) < cfg.hold_min_x_m:
+            m = None  # pulled in over the base: the handle is gone
         if m is None:
             self._moving_out, self._held = None, 0
             self._closed_steps = 0
