@@ -122,9 +122,10 @@ class PullAssistConfig:
     back_gain_per_s: see ``back_x_m`` [1/s].
     back_max_mps: see ``back_x_m`` [m/s].
     hold_min_x_m: a held-back release passes once the measured EE is nearer the base than this
-        along its x [m]. No handle is pulled in that far while the base walks back
-        (``back_x_m``); an EE whose handle has left the fingers is, carried on along its own
-        motion by the hold, over the robot's back (docs/planner.md, "Stage 33"); 0: off.
+        along its x [m]. The base walks back once the EE is nearer than ``back_x_m``, and the
+        nearest a held handle came in traced pulls was about 0.30 m; an EE whose handle has left
+        the fingers, carried on along its own motion by the hold, ends over the robot's back
+        (docs/planner.md, "Stage 33"); 0: off.
     """
 
     lead_min_m: float = 0.05
