@@ -199,6 +199,8 @@ class PullAssist:
         self._prev_finger: float | None = None
         self._moving_out: np.ndarray | None = None
         self._held = 0
+        self._fk_state: RobotState | None = None  # the state whose arm pose _fk_pose holds
+        self._fk_pose: tuple[np.ndarray, np.ndarray] | None = None
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
@@ -217,8 +219,15 @@ class PullAssist:
         self.centred_steps = 0
         self.backed_steps = 0
 
+    def _arm(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
+        """The EE's position and rotation in the base frame, read once per state (a step's
+        filters all ask for it)."""
+        if state is not self._fk_state or self._fk_pose is None:
+            self._fk_state, self._fk_pose = state, self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        return self._fk_pose
+
     def ee_world(self, state: RobotState) -> np.ndarray:
-        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        p_b, _ = self._arm(state)
         return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
 
     def __call__(self, cmd: Command, state: RobotState, alpha_b: np.ndarray | None = None) -> Command:
@@ -238,7 +247,7 @@ class PullAssist:
     def _backed(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with the base sent back while the EE is pulled in near the base (``back_x_m``)."""
         cfg = self.config
-        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        p_b, _ = self._arm(state)
         short = cfg.back_x_m - float(p_b[0])
         if short <= 0.0:
             return cmd
@@ -254,7 +263,7 @@ class PullAssist:
         """``cmd`` with its EE target moved along the grasp's free axis onto the knob centre."""
         cfg = self.config
         assert self._knob_centre is not None
-        p_b, r_b = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
+        p_b, r_b = self._arm(state)
         r_base = quat_to_matrix(state.base_quat_xyzw)
         base = np.asarray(state.base_pos_world, dtype=float)
         ee = base + r_base @ p_b
@@ -337,10 +346,9 @@ class PullAssist:
         """``cmd`` kept closed, its EE target ``lead_min_m`` on along the handle's motion, while
         that motion goes on out of the panel; once it stops the student's "open" passes."""
         cfg = self.config
-        p_b, _ = self.kin.fk(state.joint_pos[ARM_Q_IN_JOINTS[:6]])
-        ee = np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
+        ee = self.ee_world(state)
         m, _ = self._motion_out(ee)
-        if cfg.hold_min_x_m > 0.0 and float(p_b[0]) < cfg.hold_min_x_m:
+        if cfg.hold_min_x_m > 0.0 and float(self._arm(state)[0][0]) < cfg.hold_min_x_m:
             m = None  # pulled in over the base: the handle is gone
         if m is None:
             self._moving_out, self._held = None, 0

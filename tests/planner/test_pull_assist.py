@@ -258,7 +258,7 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
     for k in range(cfg.window_steps + 1):  # the handle comes out; the fingers jiggle 1 mm a step
         s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.0005 * (k % 2))
         out = assist(_command(assist, s, 0.02 * NORMAL), s)
-        assert out is not None and float(np.linalg.norm(_lead(assist, s, out))) >= cfg.lead_min_m - 1e-9
+        assert float(np.linalg.norm(_lead(assist, s, out))) >= cfg.lead_min_m - 1e-9  # lengthened
     s = _state(base + 0.003 * (k + 1) * motion, finger_q=HOLD_Q + 0.0005 * ((k + 1) % 2))
     out = assist(_command(assist, s, -0.02 * NORMAL, close=False), s)
     assert out.gripper_close and assist.held_releases == 1
@@ -268,10 +268,7 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
     for k in range(cfg.window_steps + 1):
         s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.0005 * (k % 2))
         c = _command(strict, s, 0.02 * NORMAL)
-        if k > 0:
-            assert strict(c, s) is c
-        else:
-            strict(c, s)
+        assert strict(c, s) is c or k == 0  # from the first jiggle on, not held
     s = _state(base + 0.003 * (k + 1) * motion, finger_q=HOLD_Q + 0.0005 * ((k + 1) % 2))
     c = _command(strict, s, -0.02 * NORMAL, close=False)
     assert strict(c, s) is c and strict.held_releases == 0
@@ -281,10 +278,7 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
     for k in range(cfg.window_steps + 1):
         s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.02 - 0.0015 * k)
         c = _command(closing, s, 0.02 * NORMAL)
-        if k > 0:
-            assert closing(c, s) is c
-        else:
-            closing(c, s)
+        assert closing(c, s) is c
 
 
 def test_a_held_release_passes_once_the_ee_is_pulled_in_over_the_base() -> None:
