@@ -106,6 +106,8 @@ class EpisodeResult:
     pull_assist_centred: int | None = None
     #: ... steps whose base command it turned back (``PullAssistConfig.back_x_m``).
     pull_assist_backed: int | None = None
+    #: ... steps whose EE orientation it turned a quarter turn (``PullAssistConfig.roll_snap_m``).
+    pull_assist_rolled: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
@@ -117,6 +119,7 @@ class EpisodeResult:
                 "pull_assist_held": self.pull_assist_held,
                 "pull_assist_centred": self.pull_assist_centred,
                 "pull_assist_backed": self.pull_assist_backed,
+                "pull_assist_rolled": self.pull_assist_rolled,
             }
         )
         return {
@@ -350,6 +353,7 @@ def run_episode(
         res.pull_assist_held = int(assist.held_releases)
         res.pull_assist_centred = int(assist.centred_steps)
         res.pull_assist_backed = int(assist.backed_steps)
+        res.pull_assist_rolled = int(assist.rolled_steps)
     return res
 
 

@@ -36,7 +36,13 @@ points out of the closed panel):
 * while the gripper is commanded closed and the EE has come nearer the base than
   :attr:`PullAssistConfig.back_x_m` along the base's x, the base is commanded back: the student
   walks back slowly while it pulls (about 6 cm/s), and a part that opens toward the robot then
-  pulls the EE in against the arm's own base, where the waist runs out of torque and reach.
+  pulls the EE in against the arm's own base, where the waist runs out of torque and reach;
+* on a handle with a long side (a bar or a U-handle, not a knob), while the EE is within
+  :attr:`PullAssistConfig.roll_snap_m` of the handle or the gripper is closed, an EE
+  orientation command whose dorsal-palmar axis (z) lies far from the handle's long axis
+  is turned a quarter turn about its approach axis: the student was seen approaching a
+  horizontal handle with the fingers spread across it, as for a side door's vertical bar, and
+  stalling with both fingers against its front (docs/planner.md, "Stage 34").
 
 It reads only what the planner observes (the robot's state, the closed object's cuboids and
 the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
@@ -52,6 +58,7 @@ from collections import deque
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
@@ -126,6 +133,14 @@ class PullAssistConfig:
         nearest a held handle came in traced pulls was about 0.30 m; an EE whose handle has left
         the fingers, carried on along its own motion by the hold, ends over the robot's back
         (docs/planner.md, "Stage 33"); 0: off.
+    roll_snap_m: on a handle with a long side, while the measured EE is within this distance
+        [m] of the closed handle's centre or the gripper is commanded closed (the long axis of
+        a flap's, a drawer's or a side door's handle keeps its direction across the approach as
+        the part opens), an EE orientation command whose z axis,
+        across the approach, makes with the handle's long axis a cosine below ``roll_snap_cos``
+        is turned a quarter turn about its approach axis (x), the way that brings z nearest the
+        long axis as :func:`planner.scripted.handle_frame` signs it; 0: off.
+    roll_snap_cos: see ``roll_snap_m``.
     """
 
     lead_min_m: float = 0.05
@@ -145,6 +160,8 @@ class PullAssistConfig:
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
     hold_min_x_m: float = 0.2
+    roll_snap_m: float = 0.25
+    roll_snap_cos: float = 0.5
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -167,6 +184,10 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist knob_centre_m {self.knob_centre_m}: >= 0")
         if not 0.0 <= self.hold_min_x_m <= 1.0:
             raise ConfigError(f"pull assist hold_min_x_m {self.hold_min_x_m}: in [0, 1] m")
+        if not 0.0 <= self.roll_snap_m <= 1.0:
+            raise ConfigError(f"pull assist roll_snap_m {self.roll_snap_m}: in [0, 1] m")
+        if not 0.0 <= self.roll_snap_cos <= 1.0:
+            raise ConfigError(f"pull assist roll_snap_cos {self.roll_snap_cos}: a cosine in [0, 1]")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -184,6 +205,8 @@ class PullAssist:
         held_releases: steps of the episode whose "open" command it held back.
         centred_steps: steps of the episode whose EE target it moved onto a knob's centre.
         backed_steps: steps of the episode whose base command it turned back (``back_x_m``).
+        rolled_steps: steps of the episode whose EE orientation it turned a quarter turn
+            (``roll_snap_m``).
     """
 
     control_dt_s = 0.02
@@ -193,6 +216,7 @@ class PullAssist:
         self.kin = arm_kinematics()
         self._normal: np.ndarray | None = None
         self._knob_centre: np.ndarray | None = None
+        self._bar: tuple[np.ndarray, np.ndarray] | None = None  # a long-sided handle's (centre, long axis)
         self._grasp_motion: np.ndarray | None = None  # the handle's last outward motion in this grasp
         self._recent: deque[np.ndarray] = deque(maxlen=self.config.window_steps + 1)
         self._closed_steps = 0
@@ -205,12 +229,14 @@ class PullAssist:
         self.held_releases = 0
         self.centred_steps = 0
         self.backed_steps = 0
+        self.rolled_steps = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
         frame = handle_frame(perception) if has_object else None
         self._normal = None if frame is None else frame.normal
         self._knob_centre = None if frame is None or not frame.knob else frame.centre
+        self._bar = None if frame is None or frame.knob else (frame.centre, frame.long_axis)
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
         self._moving_out, self._held, self._grasp_motion = None, 0, None
@@ -218,6 +244,7 @@ class PullAssist:
         self.held_releases = 0
         self.centred_steps = 0
         self.backed_steps = 0
+        self.rolled_steps = 0
 
     def _arm(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
         """The EE's position and rotation in the base frame, read once per state (a step's
@@ -235,6 +262,8 @@ class PullAssist:
         where it closes on a knob off the knob's centre; ``alpha_b``: the alpha the planner's
         actor sees (base frame), for ``knob_centre_along_hinge``."""
         out = self._assist(cmd, state)
+        if self.config.roll_snap_m > 0.0 and self._bar is not None:
+            out = self._rolled(out, state)
         if not out.gripper_close:
             self._grasp_motion = None
             return out
@@ -243,6 +272,27 @@ class PullAssist:
         if self.config.back_x_m > 0.0:
             out = self._backed(out, state)
         return out
+
+    def _rolled(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE orientation turned a quarter turn about its approach axis where its
+        z axis lies across a long-sided handle's long axis (``roll_snap_m``)."""
+        cfg = self.config
+        assert self._bar is not None
+        centre, long_axis = self._bar
+        if not cmd.gripper_close and float(np.linalg.norm(self.ee_world(state) - centre)) > cfg.roll_snap_m:
+            return cmd
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        r_w = r_wh @ quat_to_matrix(cmd.ee_quat_xyzw)
+        x, y, z = r_w[:, 0], r_w[:, 1], r_w[:, 2]
+        across = long_axis - float(long_axis @ x) * x
+        size = float(np.linalg.norm(across))
+        if size < 1e-6 or abs(float(z @ across)) >= cfg.roll_snap_cos * size:
+            return cmd  # approached along the long axis, or z already along it
+        # A quarter turn about x takes z to +y or -y; take the one along the long axis.
+        turned = np.column_stack([x, -z, y]) if float(y @ across) >= 0.0 else np.column_stack([x, z, -y])
+        self.rolled_steps += 1
+        quat = Rotation.from_matrix(r_wh.T @ turned).as_quat()
+        return replace(cmd, ee_quat_xyzw=quat)
 
     def _backed(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with the base sent back while the EE is pulled in near the base (``back_x_m``)."""

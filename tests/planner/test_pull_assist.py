@@ -184,6 +184,7 @@ def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: 
     planner.pull_assist = PullAssist()
     rec = run_episode(obj, planner, "ideal", seed=0, episode_s=0.1).record()
     assert rec["pull_assist_steps"] == 0  # 0.1 s: no grasp yet
+    assert rec["pull_assist_rolled"] == 0  # far from the handle, open
     with pytest.raises(ConfigError, match="grasp_wrist_cos"):  # the QP's overrides reach the episode
         run_episode(obj, planner, "qp", seed=0, episode_s=0.02, controller_set=("grasp_wrist_cos=2",))
     with pytest.raises(SystemExit, match="follow_weight"):
@@ -475,3 +476,77 @@ def test_a_grasp_pulled_in_near_the_base_sends_the_base_back() -> None:
     for bad in ({"back_x_m": -0.1}, {"back_x_m": 1.5}, {"back_gain_per_s": 0.0}, {"back_max_mps": 2.0}):
         with pytest.raises(ConfigError, match="back_"):
             PullAssistConfig(**bad)  # type: ignore[arg-type]
+
+
+def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -> None:
+    """roll_snap_m: on a handle with a long side, near it (or closed), an EE orientation command
+    whose z lies across the long axis is turned a quarter turn about its approach axis, to the
+    z along the long axis as the handle frame signs it (+y for a horizontal one); a z already
+    along it, a knob, the EE far from the handle with the gripper open, or the setting 0 pass
+    unchanged."""
+    from scipy.spatial.transform import Rotation
+
+    from openheart.rotations import quat_to_matrix
+
+    base = np.array([-0.6, -0.2, 0.33])
+    yaw = 0.3
+    s = _state(base, yaw)
+    probe = PullAssist()
+    ee = probe.ee_world(s)
+    # A horizontal bar 12 cm long, 3 cm in front of the EE, on a panel behind it.
+    centre = ee + np.array([0.03, 0.0, 0.0])
+    half = np.array([0.01, 0.06, 0.01])
+    bar = _box(tuple(centre - half), tuple(centre + half))  # type: ignore[arg-type]
+    panel = _box((centre[0] + 0.01, -0.6, 0.2), (centre[0] + 0.03, 0.4, 1.2))
+    perception = ObjectPerception(bar, panel, base, s.base_quat_xyzw)
+    r_wh = rot_z(yaw)
+
+    def command(r_world: np.ndarray, close: bool = False) -> Command:
+        quat = Rotation.from_matrix(r_wh.T @ r_world).as_quat()
+        return Command(r_wh.T @ (centre - base), quat, np.zeros(3), close)
+
+    def z_world(c: Command) -> np.ndarray:
+        return (r_wh @ quat_to_matrix(c.ee_quat_xyzw))[:, 2]
+
+    approach = np.array([1.0, 0.0, 0.0])  # into the panel
+    fingers_across = np.column_stack([approach, [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]])  # z up
+    fingers_across_flipped = np.column_stack([approach, [0.0, -1.0, 0.0], [0.0, 0.0, -1.0]])  # z down
+    fingers_along = np.column_stack([approach, [0.0, 0.0, -1.0], [0.0, 1.0, 0.0]])  # z along +y
+    tilted = Rotation.from_rotvec([0.0, 0.2, 0.0]).as_matrix() @ fingers_across  # pitched 11 degrees
+    assist = PullAssist(PullAssistConfig(roll_snap_m=0.1))
+    assist.reset(perception)
+    for r in (fingers_across, fingers_across_flipped, tilted):
+        c = command(r)
+        out = assist(c, s)
+        np.testing.assert_allclose(z_world(out), r[:, 1] if r[:, 1] @ [0, 1, 0] > 0 else -r[:, 1], atol=1e-9)
+        # The approach axis and everything else are kept.
+        np.testing.assert_allclose((r_wh @ quat_to_matrix(out.ee_quat_xyzw))[:, 0], r[:, 0], atol=1e-9)
+        np.testing.assert_allclose(out.ee_pos_m, c.ee_pos_m)
+        assert out.gripper_close == c.gripper_close
+    assert assist.rolled_steps == 3
+    np.testing.assert_allclose(z_world(assist(command(fingers_across), s)), [0.0, 1.0, 0.0], atol=1e-9)
+    # z already along the handle (within 60 degrees): unchanged.
+    c = command(fingers_along)
+    assert assist(c, s) is c
+    near_along = Rotation.from_rotvec([0.9, 0.0, 0.0]).as_matrix() @ fingers_along  # 52 degrees off
+    c = command(near_along)
+    assert assist(c, s) is c
+    # Far from the handle: unchanged while open, turned while closed.
+    far = PullAssist(PullAssistConfig(roll_snap_m=0.01))
+    far.reset(perception)
+    c = command(fingers_across)
+    assert far(c, s) is c
+    assert far(command(fingers_across, close=True), s) is not c and far.rolled_steps == 1
+    # A knob (no long side), and the setting 0: unchanged.
+    knob = _box(tuple(centre - 0.01), tuple(centre + 0.01))  # type: ignore[arg-type]
+    assist.reset(ObjectPerception(knob, panel, base, s.base_quat_xyzw))
+    c = command(fingers_across)
+    assert assist(c, s) is c
+    off = PullAssist(PullAssistConfig(roll_snap_m=0.0))
+    off.reset(perception)
+    assert off(c, s) is c
+    assert PullAssistConfig().roll_snap_m == 0.25
+    with pytest.raises(ConfigError, match="roll_snap_m"):
+        PullAssistConfig(roll_snap_m=-0.1)
+    with pytest.raises(ConfigError, match="roll_snap_cos"):
+        PullAssistConfig(roll_snap_cos=1.5)
