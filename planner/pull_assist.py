@@ -41,7 +41,7 @@ points out of the closed panel):
   :attr:`PullAssistConfig.roll_snap_m` of the handle or the gripper is closed, an EE
   orientation command whose dorsal-palmar axis (z) lies far from the handle's long axis
   is turned a quarter turn about its approach axis: the student was seen approaching a
-  horizontal handle with the fingers spread across it, as for a side door's vertical bar, and
+  horizontal handle with the fingers spread along it, as for a side door's vertical bar, and
   stalling with both fingers against its front (docs/planner.md, "Stage 34").
 
 It reads only what the planner observes (the robot's state, the closed object's cuboids and
@@ -49,7 +49,7 @@ the actor's alpha), so it is deployable. It is not part of the paper's method; t
 planner runs it by default (:func:`openheart.planners.make_planner`, ``openheart eval``,
 ``openheart run``; off with ``--no-pull-assist``), because with it the committed checkpoint
 opens more of the test objects on the legged robot (docs/planner.md, "Stage 28", "Stage 29",
-"Stage 31" and "Stage 32"). The planner's observation still records the student's own action.
+"Stage 31" to "Stage 34"). The planner's observation still records the student's own action.
 """
 
 from __future__ import annotations
@@ -136,10 +136,10 @@ class PullAssistConfig:
     roll_snap_m: on a handle with a long side, while the measured EE is within this distance
         [m] of the closed handle's centre or the gripper is commanded closed (the long axis of
         a flap's, a drawer's or a side door's handle keeps its direction across the approach as
-        the part opens), an EE orientation command whose z axis,
-        across the approach, makes with the handle's long axis a cosine below ``roll_snap_cos``
-        is turned a quarter turn about its approach axis (x), the way that brings z nearest the
-        long axis as :func:`planner.scripted.handle_frame` signs it; 0: off.
+        the part opens), an EE orientation command whose z axis makes with the handle's long
+        axis (in the plane across the approach) a cosine below ``roll_snap_cos`` is turned a
+        quarter turn about its approach axis (x), the way that brings z nearest the long axis
+        as :func:`planner.scripted.handle_frame` signs it (the teacher's grasp); 0: off.
     roll_snap_cos: see ``roll_snap_m``.
     """
 
@@ -160,7 +160,7 @@ class PullAssistConfig:
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
     hold_min_x_m: float = 0.2
-    roll_snap_m: float = 0.25
+    roll_snap_m: float = 0.1
     roll_snap_cos: float = 0.5
 
     def __post_init__(self) -> None:

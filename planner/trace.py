@@ -215,6 +215,7 @@ def trace(
     low_level: str = "ideal",
     pull_assist: PullAssistConfig | None = DEFAULT_ASSIST,
     teacher_set: tuple[str, ...] = (),
+    controller_set: tuple[str, ...] = (),
 ) -> list[Trace]:
     """Trace ``episodes`` episodes of the actor in ``checkpoint`` on each named object (``["all"]``:
     every object of ``split``), shadowed by ``teacher`` (a feedback teacher of
@@ -224,7 +225,9 @@ def trace(
     (:func:`step_row`). The actor's commands go through :mod:`planner.pull_assist` with settings
     ``pull_assist`` (the eval's default; ``None``: the actor alone). ``teacher_set``: ``FIELD=VALUE``
     overrides of the shadowing teacher's :class:`planner.teacher.TeacherConfig` (the ones the
-    actor's DAgger ran with)."""
+    actor's DAgger ran with). ``controller_set``: ``FIELD=VALUE`` overrides of the whole-body QP's
+    :class:`controllers.wbc.WbcConfig` (``low_level="qp"`` only), as ``openheart eval
+    --controller-set`` takes them."""
     if every < 0:
         raise ConfigError(f"--every {every}: a step count >= 0")
     from openheart.evaluation import episode_seed, run_episode
@@ -232,6 +235,13 @@ def trace(
 
     if low_level not in ("ideal", "qp"):
         raise ConfigError(f"--low-level {low_level!r}: ideal or qp")
+    if controller_set:
+        from controllers.wbc import WbcConfig
+        from openheart.overrides import apply_overrides
+
+        if low_level != "qp":
+            raise ConfigError("--controller-set applies to --low-level qp only")
+        apply_overrides(WbcConfig(), controller_set, "controller")  # refused before any episode
     catalogue = {o.name: (i, o) for i, o in enumerate(list_objects(split))}
     if list(objects) == ["all"]:
         objects = list(catalogue)
@@ -252,7 +262,7 @@ def trace(
         i, obj = catalogue[name]
         for e in range(episodes):
             s = episode_seed(seed, i, e)
-            res = run_episode(obj, planner, low_level, s)
+            res = run_episode(obj, planner, low_level, s, controller_set=tuple(controller_set))
             rows = planner.rows
             dist = np.array([r.ee_to_handle_m for r in rows])
             by_mode: dict[str, list[bool]] = {}
@@ -353,11 +363,28 @@ def main(argv: list[str] | None = None) -> None:
         metavar="FIELD=VALUE",
         help="overrides of the shadowing teacher's TeacherConfig (those its DAgger ran with)",
     )
+    p.add_argument(
+        "--controller-set",
+        nargs="+",
+        default=[],
+        metavar="FIELD=VALUE",
+        help="--low-level qp only: overrides of the whole-body QP's WbcConfig, as openheart eval takes them",
+    )
     add_pull_assist_arguments(p)
     a = p.parse_args(argv)
     assist = pull_assist_from_args(a)
     traces = trace(
-        a.checkpoint, a.objects, a.episodes, a.split, a.seed, a.teacher, a.every, a.low_level, assist, a.teacher_set
+        a.checkpoint,
+        a.objects,
+        a.episodes,
+        a.split,
+        a.seed,
+        a.teacher,
+        a.every,
+        a.low_level,
+        assist,
+        a.teacher_set,
+        tuple(a.controller_set),
     )
     for t in traces:
         print(json.dumps({**asdict(t), "outcome": classify(t)}))

@@ -545,7 +545,7 @@ def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -
     off = PullAssist(PullAssistConfig(roll_snap_m=0.0))
     off.reset(perception)
     assert off(c, s) is c
-    assert PullAssistConfig().roll_snap_m == 0.25
+    assert PullAssistConfig().roll_snap_m == 0.1
     with pytest.raises(ConfigError, match="roll_snap_m"):
         PullAssistConfig(roll_snap_m=-0.1)
     with pytest.raises(ConfigError, match="roll_snap_cos"):

@@ -169,3 +169,28 @@ def test_the_shadowing_teacher_takes_the_overrides_its_dagger_ran_with() -> None
     assert isinstance(shadow.expert, FeedbackTeacher) and shadow.expert.config.knob_pinch_toward_hinge
     (t,) = trace(CKPT, ["train_23_up_knob"], episodes=1, teacher_set=("knob_pinch_toward_hinge=true",))
     assert sum(t.modes.values()) == 750
+
+
+def test_controller_overrides_reach_the_traced_episode(monkeypatch: pytest.MonkeyPatch) -> None:
+    """``--controller-set`` (``controller_set``) goes to the episode as ``openheart eval`` passes
+    it; a bad field or value, or a low level other than qp, is refused before any episode."""
+    import openheart.evaluation as evaluation
+
+    seen: list[tuple[str, tuple[str, ...]]] = []
+
+    def first_episode(obj: object, planner: object, low_level: str, seed: int, **kw: tuple[str, ...]) -> None:
+        seen.append((low_level, kw["controller_set"]))
+        raise RuntimeError("stop after the first episode's arguments")
+
+    monkeypatch.setattr(evaluation, "run_episode", first_episode)
+    with pytest.raises(RuntimeError, match="stop after"):
+        main([str(CKPT), "--objects", "test_12_drawer_bar", "--split", "test", "--low-level", "qp",
+              "--controller-set", "grasp_wrist_yaw=false"])  # fmt: skip
+    assert seen == [("qp", ("grasp_wrist_yaw=false",))]
+    with pytest.raises(ConfigError, match="no_such_field"):
+        trace(CKPT, ["test_12_drawer_bar"], 1, split="test", low_level="qp", controller_set=("no_such_field=1",))
+    with pytest.raises(ConfigError, match="grasp_wrist_cos"):
+        trace(CKPT, ["test_12_drawer_bar"], 1, split="test", low_level="qp", controller_set=("grasp_wrist_cos=2",))
+    with pytest.raises(ConfigError, match="qp only"):
+        trace(CKPT, ["test_12_drawer_bar"], 1, split="test", controller_set=("grasp_wrist_yaw=false",))
+    assert len(seen) == 1
