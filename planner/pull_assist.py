@@ -134,9 +134,9 @@ class PullAssistConfig:
         the fingers, carried on along its own motion by the hold, ends over the robot's back
         (docs/planner.md, "Stage 33"); 0: off.
     roll_snap_m: on a handle with a long side, while the measured EE is within this distance
-        [m] of the closed handle's centre or the gripper is commanded closed (the long axis of
-        a flap's, a drawer's or a side door's handle keeps its direction across the approach as
-        the part opens), an EE orientation command whose z axis makes with the handle's long
+        [m] of the closed handle's centre or the gripper is commanded closed (a flap's or a
+        drawer's handle, and a side door's vertical one, keep their long axis's direction as the
+        part opens), an EE orientation command whose z axis makes with the handle's long
         axis (in the plane across the approach) a cosine below ``roll_snap_cos`` is turned a
         quarter turn about its approach axis (x), the way that brings z nearest the long axis
         as :func:`planner.scripted.handle_frame` signs it (the teacher's grasp); 0: off.

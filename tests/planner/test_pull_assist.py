@@ -536,7 +536,9 @@ def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -
     far.reset(perception)
     c = command(fingers_across)
     assert far(c, s) is c
-    assert far(command(fingers_across, close=True), s) is not c and far.rolled_steps == 1
+    closed = command(fingers_across, close=True)
+    np.testing.assert_allclose(z_world(far(closed, s)), [0.0, 1.0, 0.0], atol=1e-9)
+    assert far.rolled_steps == 1
     # A knob (no long side), and the setting 0: unchanged.
     knob = _box(tuple(centre - 0.01), tuple(centre + 0.01))  # type: ignore[arg-type]
     assist.reset(ObjectPerception(knob, panel, base, s.base_quat_xyzw))
