@@ -7,10 +7,10 @@ up to 60-70 degrees off the way the part opens. A fitted actor averages the teac
 directions over what its inputs cannot tell apart, and an average of unit vectors is shorter
 than each: a short lead is a weak pull, which the part's spring and friction hold.
 
-:class:`PullAssist` changes the EE position command only while the gripper holds something and
-the student pulls outward (the command has been "close" for
-:attr:`PullAssistConfig.settle_steps` steps, the fingers have stopped, and the student's lead
-points out of the closed panel):
+:class:`PullAssist` changes the sent command in the situations below. The first three act only
+while the gripper holds something and the student pulls outward (the command has been "close"
+for :attr:`PullAssistConfig.settle_steps` steps, the fingers have stopped, and the student's
+lead points out of the closed panel); the others say when they act:
 
 * the lead (EE target less the measured EE) is lengthened to at least
   :attr:`PullAssistConfig.lead_min_m`. Optionally (:attr:`PullAssistConfig.outward_floor`) it
