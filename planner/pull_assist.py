@@ -36,7 +36,10 @@ lead points out of the closed panel); the others say when they act:
 * while the gripper is commanded closed and the EE has come nearer the base than
   :attr:`PullAssistConfig.back_x_m` along the base's x, the base is commanded back: the student
   walks back slowly while it pulls (about 6 cm/s), and a part that opens toward the robot then
-  pulls the EE in against the arm's own base, where the waist runs out of torque and reach;
+  pulls the EE in against the arm's own base, where the waist runs out of torque and reach.
+  With :attr:`PullAssistConfig.back_follow` the base also walks back with a held handle that
+  comes toward it, from the pull's first steps: a wide side door swings into the front of the
+  trunk before the EE has come in;
 * on a handle with a long side (a bar or a U-handle, not a knob), while the EE is within
   :attr:`PullAssistConfig.roll_snap_m` of the handle or the gripper is closed, an EE
   orientation command whose dorsal-palmar axis (z) lies far from the handle's long axis
@@ -75,6 +78,8 @@ KNOB_CENTRE_SHIFT_MAX_M = 0.03
 KNOB_CENTRE_MOTION_MAX = 0.3
 #: ``knob_centre_along_hinge``: the least cosine of the hinge axis (from alpha) with the free axis.
 KNOB_CENTRE_HINGE_COS = 0.8
+#: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base.
+BACK_FOLLOW_MIN_MPS = 0.01
 
 
 @dataclass(frozen=True)
@@ -127,7 +132,14 @@ class PullAssistConfig:
         ``-back_gain_per_s`` times the shortfall (at most ``back_max_mps`` back); 0: off
         (docs/planner.md, "Stage 32").
     back_gain_per_s: see ``back_x_m`` [1/s].
-    back_max_mps: see ``back_x_m`` [m/s].
+    back_max_mps: see ``back_x_m`` [m/s]; also the most ``back_follow`` sends the base back.
+    back_follow: while a held pull moves the handle toward the robot (the EE's motion over the
+        window, out of the closed panel, has a part against the base's heading), the base velocity
+        command's forward part is set to at most this times that part of the handle's velocity
+        (at most ``back_max_mps`` back): the base walks back with the handle from the pull's
+        first steps, where ``back_x_m`` waits for the EE to come in. A wide side door swings
+        20-25 degrees within half a second of the pull's start and stops against the front of
+        the trunk, which stands in its path (docs/planner.md, "Stage 35"); 0: off.
     hold_min_x_m: a held-back release passes once the measured EE is nearer the base than this
         along its x [m]. The base walks back once the EE is nearer than ``back_x_m``, and the
         nearest a held handle came in traced pulls was about 0.30 m; an EE whose handle has left
@@ -159,6 +171,7 @@ class PullAssistConfig:
     back_x_m: float = 0.4
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
+    back_follow: float = 0.0
     hold_min_x_m: float = 0.2
     roll_snap_m: float = 0.1
     roll_snap_cos: float = 0.5
@@ -188,6 +201,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist roll_snap_m {self.roll_snap_m}: in [0, 1] m")
         if not 0.0 <= self.roll_snap_cos <= 1.0:
             raise ConfigError(f"pull assist roll_snap_cos {self.roll_snap_cos}: a cosine in [0, 1]")
+        if not 0.0 <= self.back_follow <= 5.0:
+            raise ConfigError(f"pull assist back_follow {self.back_follow}: in [0, 5]")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -204,7 +219,8 @@ class PullAssist:
         active_steps: steps of the episode on which it set a held pull's lead or held a release back.
         held_releases: steps of the episode whose "open" command it held back.
         centred_steps: steps of the episode whose EE target it moved onto a knob's centre.
-        backed_steps: steps of the episode whose base command it turned back (``back_x_m``).
+        backed_steps: steps of the episode whose base command it turned back (``back_x_m``,
+            ``back_follow``).
         rolled_steps: steps of the episode whose EE orientation it turned a quarter turn
             (``roll_snap_m``).
     """
@@ -222,6 +238,7 @@ class PullAssist:
         self._closed_steps = 0
         self._prev_finger: float | None = None
         self._moving_out: np.ndarray | None = None
+        self._handle_vel: np.ndarray | None = None  # a held handle's velocity over the window [m/s], world
         self._held = 0
         self._fk_state: RobotState | None = None  # the state whose arm pose _fk_pose holds
         self._fk_pose: tuple[np.ndarray, np.ndarray] | None = None
@@ -240,6 +257,7 @@ class PullAssist:
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
         self._moving_out, self._held, self._grasp_motion = None, 0, None
+        self._handle_vel = None
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
@@ -269,7 +287,7 @@ class PullAssist:
             return out
         if self.config.knob_centre_m > 0.0 and self._knob_centre is not None:
             out = self._centred(out, state, alpha_b)
-        if self.config.back_x_m > 0.0:
+        if self.config.back_x_m > 0.0 or self.config.back_follow > 0.0:
             out = self._backed(out, state)
         return out
 
@@ -295,14 +313,21 @@ class PullAssist:
         return replace(cmd, ee_quat_xyzw=quat)
 
     def _backed(self, cmd: Command, state: RobotState) -> Command:
-        """``cmd`` with the base sent back while the EE is pulled in near the base (``back_x_m``)."""
+        """``cmd`` with the base sent back while the EE is pulled in near the base (``back_x_m``)
+        or the held handle comes toward it (``back_follow``)."""
         cfg = self.config
-        p_b, _ = self._arm(state)
-        short = cfg.back_x_m - float(p_b[0])
-        if short <= 0.0:
-            return cmd
-        vx = -min(cfg.back_max_mps, cfg.back_gain_per_s * short)
-        if float(cmd.base_vel[0]) <= vx:
+        vx = 0.0
+        if cfg.back_x_m > 0.0:
+            p_b, _ = self._arm(state)
+            short = cfg.back_x_m - float(p_b[0])
+            if short > 0.0:
+                vx = -min(cfg.back_max_mps, cfg.back_gain_per_s * short)
+        if cfg.back_follow > 0.0 and self._handle_vel is not None:
+            heading = rot_z(yaw_of_quat(state.base_quat_xyzw))[:, 0]
+            toward = float(self._handle_vel @ heading)
+            if toward < -BACK_FOLLOW_MIN_MPS:
+                vx = min(vx, -min(cfg.back_max_mps, -cfg.back_follow * toward))
+        if vx >= 0.0 or float(cmd.base_vel[0]) <= vx:
             return cmd
         self.backed_steps += 1
         base_vel = np.array(cmd.base_vel, dtype=float)
@@ -350,12 +375,15 @@ class PullAssist:
         self._closed_steps = self._closed_steps + 1 if cmd.gripper_close else 0
         self._prev_finger = finger
         holding = self._closed_steps > cfg.settle_steps and finger >= cfg.hold_finger_min_m and speed < cfg.settle_mps
-        self._moving_out = None
+        self._moving_out = self._handle_vel = None
         if not holding or self._normal is None:
             self._recent.clear()
             return cmd
         ee = self.ee_world(state)
         m, moved = self._motion_out(ee)
+        ee_speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
+        if m is not None:
+            self._handle_vel = ee_speed * m
         base = np.asarray(state.base_pos_world, dtype=float)
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
@@ -373,7 +401,6 @@ class PullAssist:
                 u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
                 u = u / max(float(np.linalg.norm(u)), 1e-9)
         reach = max(length, cfg.lead_min_m)
-        ee_speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
         if cfg.speed_max_mps > 0.0 and ee_speed > cfg.speed_max_mps:
             reach *= cfg.speed_max_mps / ee_speed
         goal = ee + reach * u
@@ -397,15 +424,16 @@ class PullAssist:
         that motion goes on out of the panel; once it stops the student's "open" passes."""
         cfg = self.config
         ee = self.ee_world(state)
-        m, _ = self._motion_out(ee)
+        m, moved = self._motion_out(ee)
         if cfg.hold_min_x_m > 0.0 and float(self._arm(state)[0][0]) < cfg.hold_min_x_m:
             m = None  # pulled in over the base: the handle is gone
         if m is None:
-            self._moving_out, self._held = None, 0
+            self._moving_out, self._held, self._handle_vel = None, 0, None
             self._closed_steps = 0
             self._recent.clear()
             return cmd
         self._moving_out = m
+        self._handle_vel = moved / (self.control_dt_s * max(1, len(self._recent) - 1)) * m
         self._held += 1
         self.held_releases += 1
         self.active_steps += 1

@@ -478,6 +478,59 @@ def test_a_grasp_pulled_in_near_the_base_sends_the_base_back() -> None:
             PullAssistConfig(**bad)  # type: ignore[arg-type]
 
 
+def test_a_held_handle_coming_toward_the_robot_walks_the_base_back_with_it() -> None:
+    """back_follow: while a held pull moves the handle toward the robot (against the base's
+    heading), the base command goes back at back_follow times the handle's speed that way
+    (capped at back_max_mps), from the pull's first steps while the EE is still far out; a
+    handle moving across the heading, a command already going back faster, an open gripper or
+    back_follow=0 pass unchanged."""
+    yaw = 0.3
+    heading = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+    side = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
+    base = np.array([-0.6, -0.2, 0.33])
+
+    def pulled(assist: PullAssist, motion: np.ndarray, per_step_m: float, vx: float = 0.1) -> Command:
+        """Hold, move the held handle ``per_step_m`` a step along ``motion`` for a window, then
+        send a pull whose base command goes forward at ``vx``."""
+        s = _held(assist, base)
+        for k in range(assist.config.window_steps + 1):
+            s = _state(base + per_step_m * k * motion, yaw)
+            assist(_command(assist, s, 0.02 * NORMAL), s)
+        s = _state(base + per_step_m * (k + 1) * motion, yaw)
+        c = _command(assist, s, 0.02 * NORMAL)
+        return assist(dataclasses.replace(c, base_vel=np.array([vx, 0.05, 0.1])), s)
+
+    cfg = PullAssistConfig(back_x_m=0.0, back_follow=1.5, back_max_mps=0.3)
+    toward = -heading + 0.5 * side  # out of the panel (-x), toward the robot and sideways
+    toward = toward / np.linalg.norm(toward)
+    assist = PullAssist(cfg)
+    out = pulled(assist, toward, 0.002)  # 0.1 m/s, of which 0.089 against the heading
+    assert out.base_vel == pytest.approx([-1.5 * 0.1 / np.sqrt(1.25), 0.05, 0.1], abs=1e-6)
+    assert assist.backed_steps >= 1
+    fast = PullAssist(cfg)
+    assert pulled(fast, toward, 0.01).base_vel[0] == pytest.approx(-0.3)  # capped
+    assert pulled(PullAssist(cfg), toward, 0.002, vx=-0.25).base_vel[0] == pytest.approx(-0.25)
+    # Across the heading (and out of the panel, which faces -x): nothing comes toward the base.
+    assert float(side @ NORMAL) > 0.0
+    sideways = PullAssist(cfg)
+    assert pulled(sideways, side, 0.002).base_vel[0] == pytest.approx(0.1)
+    assert sideways.backed_steps == 0
+    off = PullAssist(dataclasses.replace(cfg, back_follow=0.0))
+    assert pulled(off, toward, 0.002).base_vel[0] == pytest.approx(0.1)
+    assert off.backed_steps == 0
+    # Let go (and not held back): the base command passes.
+    opened = PullAssist(dataclasses.replace(cfg, hold_steps=0))
+    s = _held(opened, base)
+    for k in range(cfg.window_steps + 1):
+        s = _state(base + 0.002 * k * toward, yaw)
+        opened(_command(opened, s, 0.02 * NORMAL), s)
+    c = dataclasses.replace(_command(opened, s, 0.02 * NORMAL, close=False), base_vel=np.array([0.1, 0.0, 0.0]))
+    assert opened(c, s).base_vel[0] == pytest.approx(0.1)
+    for bad in (-0.1, 6.0):
+        with pytest.raises(ConfigError, match="back_follow"):
+            PullAssistConfig(back_follow=bad)
+
+
 def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -> None:
     """roll_snap_m: on a handle with a long side, near it (or closed), an EE orientation command
     whose z lies across the long axis is turned a quarter turn about its approach axis, to the
