@@ -78,8 +78,13 @@ KNOB_CENTRE_SHIFT_MAX_M = 0.03
 KNOB_CENTRE_MOTION_MAX = 0.3
 #: ``knob_centre_along_hinge``: the least cosine of the hinge axis (from alpha) with the free axis.
 KNOB_CENTRE_HINGE_COS = 0.8
-#: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base.
+#: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base, and the
+#: largest upward part of its unit motion that is followed (about 12 degrees up): a top-hinged
+#: flap's handle rises as the flap opens, and a base that backs away from it leaves the rising
+#: handle out of the arm's reach (on the training screen the flaps opened 0.58 -> 0.48 on average
+#: when it was followed; docs/planner.md, "Stage 35").
 BACK_FOLLOW_MIN_MPS = 0.01
+BACK_FOLLOW_RISE_MAX = 0.2
 
 
 @dataclass(frozen=True)
@@ -134,7 +139,8 @@ class PullAssistConfig:
     back_gain_per_s: see ``back_x_m`` [1/s].
     back_max_mps: see ``back_x_m`` [m/s]; also the most ``back_follow`` sends the base back.
     back_follow: while a held pull moves the handle toward the robot (the EE's motion over the
-        window, out of the closed panel, has a part against the base's heading), the base velocity
+        window, out of the closed panel, has a part against the base's heading) and not up
+        (``BACK_FOLLOW_RISE_MAX``: a top-hinged flap's rising handle), the base velocity
         command's forward part is set to at most this times that part of the handle's velocity
         (at most ``back_max_mps`` back): the base walks back with the handle from the pull's
         first steps, where ``back_x_m`` waits for the EE to come in. A wide side door swings
@@ -322,9 +328,14 @@ class PullAssist:
             short = cfg.back_x_m - float(p_b[0])
             if short > 0.0:
                 vx = -min(cfg.back_max_mps, cfg.back_gain_per_s * short)
-        if cfg.back_follow > 0.0 and self._handle_vel is not None:
+        vel = self._handle_vel
+        if (
+            cfg.back_follow > 0.0
+            and vel is not None
+            and float(vel[2]) <= BACK_FOLLOW_RISE_MAX * float(np.linalg.norm(vel))
+        ):
             heading = rot_z(yaw_of_quat(state.base_quat_xyzw))[:, 0]
-            toward = float(self._handle_vel @ heading)
+            toward = float(vel @ heading)
             if toward < -BACK_FOLLOW_MIN_MPS:
                 vx = min(vx, -min(cfg.back_max_mps, -cfg.back_follow * toward))
         if vx >= 0.0 or float(cmd.base_vel[0]) <= vx:

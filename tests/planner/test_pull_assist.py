@@ -482,8 +482,8 @@ def test_a_held_handle_coming_toward_the_robot_walks_the_base_back_with_it() -> 
     """back_follow: while a held pull moves the handle toward the robot (against the base's
     heading), the base command goes back at back_follow times the handle's speed that way
     (capped at back_max_mps), from the pull's first steps while the EE is still far out; a
-    handle moving across the heading, a command already going back faster, an open gripper or
-    back_follow=0 pass unchanged."""
+    handle moving across the heading or rising, a command already going back faster, an open
+    gripper or back_follow=0 pass unchanged."""
     yaw = 0.3
     heading = np.array([np.cos(yaw), np.sin(yaw), 0.0])
     side = np.array([-np.sin(yaw), np.cos(yaw), 0.0])
@@ -515,6 +515,13 @@ def test_a_held_handle_coming_toward_the_robot_walks_the_base_back_with_it() -> 
     sideways = PullAssist(cfg)
     assert pulled(sideways, side, 0.002).base_vel[0] == pytest.approx(0.1)
     assert sideways.backed_steps == 0
+    # A rising handle (a top-hinged flap's) is not followed; one coming out level or falling is.
+    for elevation_deg, followed in ((30.0, False), (5.0, True), (-30.0, True)):
+        e = np.radians(elevation_deg)
+        motion = np.cos(e) * -heading + np.array([0.0, 0.0, np.sin(e)])
+        a = PullAssist(cfg)
+        assert (pulled(a, motion, 0.002).base_vel[0] < 0.0) == followed, elevation_deg
+        assert (a.backed_steps > 0) == followed
     off = PullAssist(dataclasses.replace(cfg, back_follow=0.0))
     assert pulled(off, toward, 0.002).base_vel[0] == pytest.approx(0.1)
     assert off.backed_steps == 0
