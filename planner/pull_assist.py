@@ -78,13 +78,8 @@ KNOB_CENTRE_SHIFT_MAX_M = 0.03
 KNOB_CENTRE_MOTION_MAX = 0.3
 #: ``knob_centre_along_hinge``: the least cosine of the hinge axis (from alpha) with the free axis.
 KNOB_CENTRE_HINGE_COS = 0.8
-#: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base, and the
-#: largest upward part of its unit motion that is followed (about 12 degrees up): a top-hinged
-#: flap's handle rises as the flap opens, and a base that backs away from it leaves the rising
-#: handle out of the arm's reach (on the training screen the flaps opened 0.58 -> 0.48 on average
-#: when it was followed; docs/planner.md, "Stage 35").
+#: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base.
 BACK_FOLLOW_MIN_MPS = 0.01
-BACK_FOLLOW_RISE_MAX = 0.2
 
 
 @dataclass(frozen=True)
@@ -139,13 +134,19 @@ class PullAssistConfig:
     back_gain_per_s: see ``back_x_m`` [1/s].
     back_max_mps: see ``back_x_m`` [m/s]; also the most ``back_follow`` sends the base back.
     back_follow: while a held pull moves the handle toward the robot (the EE's motion over the
-        window, out of the closed panel, has a part against the base's heading) and not up
-        (``BACK_FOLLOW_RISE_MAX``: a top-hinged flap's rising handle), the base velocity
+        window, out of the closed panel, has a part against the base's heading of more than
+        ``BACK_FOLLOW_MIN_MPS``) and not up (``back_follow_rise_max``), the base velocity
         command's forward part is set to at most this times that part of the handle's velocity
         (at most ``back_max_mps`` back): the base walks back with the handle from the pull's
         first steps, where ``back_x_m`` waits for the EE to come in. A wide side door swings
         20-25 degrees within half a second of the pull's start and stops against the front of
-        the trunk, which stands in its path (docs/planner.md, "Stage 35"); 0: off.
+        the trunk, which stands in its path (docs/planner.md, "Stage 35"). Above 1 it makes up
+        for the trot's lag behind the command; 0: off (as before "Stage 35").
+    back_follow_rise_max: the largest upward part of the handle's unit motion that
+        ``back_follow`` follows (0.2: about 12 degrees up; 1: any). A top-hinged flap's handle
+        comes out and up, and a base that backs away from it leaves the rising handle out of
+        the arm's reach: on the training screen such flaps opened 0.58 -> 0.48 on average when
+        it was followed (docs/planner.md, "Stage 35").
     hold_min_x_m: a held-back release passes once the measured EE is nearer the base than this
         along its x [m]. The base walks back once the EE is nearer than ``back_x_m``, and the
         nearest a held handle came in traced pulls was about 0.30 m; an EE whose handle has left
@@ -177,7 +178,8 @@ class PullAssistConfig:
     back_x_m: float = 0.4
     back_gain_per_s: float = 2.0
     back_max_mps: float = 0.3
-    back_follow: float = 0.0
+    back_follow: float = 1.5
+    back_follow_rise_max: float = 0.2
     hold_min_x_m: float = 0.2
     roll_snap_m: float = 0.1
     roll_snap_cos: float = 0.5
@@ -209,6 +211,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist roll_snap_cos {self.roll_snap_cos}: a cosine in [0, 1]")
         if not 0.0 <= self.back_follow <= 5.0:
             raise ConfigError(f"pull assist back_follow {self.back_follow}: in [0, 5]")
+        if not -1.0 <= self.back_follow_rise_max <= 1.0:
+            raise ConfigError(f"pull assist back_follow_rise_max {self.back_follow_rise_max}: in [-1, 1]")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -332,7 +336,7 @@ class PullAssist:
         if (
             cfg.back_follow > 0.0
             and vel is not None
-            and float(vel[2]) <= BACK_FOLLOW_RISE_MAX * float(np.linalg.norm(vel))
+            and float(vel[2]) <= cfg.back_follow_rise_max * float(np.linalg.norm(vel))
         ):
             heading = rot_z(yaw_of_quat(state.base_quat_xyzw))[:, 0]
             toward = float(vel @ heading)

@@ -500,7 +500,7 @@ def test_a_held_handle_coming_toward_the_robot_walks_the_base_back_with_it() -> 
         c = _command(assist, s, 0.02 * NORMAL)
         return assist(dataclasses.replace(c, base_vel=np.array([vx, 0.05, 0.1])), s)
 
-    cfg = PullAssistConfig(back_x_m=0.0, back_follow=1.5, back_max_mps=0.3)
+    cfg = PullAssistConfig(back_x_m=0.0, back_follow=1.5, back_follow_rise_max=0.2, back_max_mps=0.3)
     toward = -heading + 0.5 * side  # out of the panel (-x), toward the robot and sideways
     toward = toward / np.linalg.norm(toward)
     assist = PullAssist(cfg)
@@ -533,9 +533,14 @@ def test_a_held_handle_coming_toward_the_robot_walks_the_base_back_with_it() -> 
         opened(_command(opened, s, 0.02 * NORMAL), s)
     c = dataclasses.replace(_command(opened, s, 0.02 * NORMAL, close=False), base_vel=np.array([0.1, 0.0, 0.0]))
     assert opened(c, s).base_vel[0] == pytest.approx(0.1)
-    for bad in (-0.1, 6.0):
+    # back_follow_rise_max=1 follows a rising handle too.
+    anyway = PullAssist(dataclasses.replace(cfg, back_follow_rise_max=1.0))
+    e = np.radians(30.0)
+    assert pulled(anyway, np.cos(e) * -heading + np.array([0.0, 0.0, np.sin(e)]), 0.002).base_vel[0] < 0.0
+    assert PullAssistConfig().back_follow == 1.5 and PullAssistConfig().back_follow_rise_max == 0.2
+    for bad in ({"back_follow": -0.1}, {"back_follow": 6.0}, {"back_follow_rise_max": 1.5}):
         with pytest.raises(ConfigError, match="back_follow"):
-            PullAssistConfig(back_follow=bad)
+            PullAssistConfig(**bad)  # type: ignore[arg-type]
 
 
 def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -> None:
