@@ -395,8 +395,7 @@ class PullAssist:
             self._recent.clear()
             return cmd
         ee = self.ee_world(state)
-        m, moved = self._motion_out(ee)
-        ee_speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
+        m, ee_speed = self._motion_out(ee)
         if m is not None:
             self._handle_vel = ee_speed * m
         base = np.asarray(state.base_pos_world, dtype=float)
@@ -425,21 +424,22 @@ class PullAssist:
     def _motion_out(self, ee: np.ndarray) -> tuple[np.ndarray | None, float]:
         """Record ``ee``; the unit direction of its motion over the window where that is at
         least ``motion_min_m`` and out of the closed panel (the handle comes out, as an opening
-        part's does), else ``None``; and the distance moved [m]."""
+        part's does), else ``None``; and its mean speed over the window [m/s]."""
         assert self._normal is not None
         self._recent.append(ee)
         motion = ee - self._recent[0]
         moved = float(np.linalg.norm(motion))
+        speed = moved / (self.control_dt_s * max(1, len(self._recent) - 1))
         if moved >= self.config.motion_min_m and float(motion @ self._normal) > 0.0:
-            return motion / moved, moved
-        return None, moved
+            return motion / moved, speed
+        return None, speed
 
     def _hold(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` kept closed, its EE target ``lead_min_m`` on along the handle's motion, while
         that motion goes on out of the panel; once it stops the student's "open" passes."""
         cfg = self.config
         ee = self.ee_world(state)
-        m, moved = self._motion_out(ee)
+        m, speed = self._motion_out(ee)
         if cfg.hold_min_x_m > 0.0 and float(self._arm(state)[0][0]) < cfg.hold_min_x_m:
             m = None  # pulled in over the base: the handle is gone
         if m is None:
@@ -448,7 +448,7 @@ class PullAssist:
             self._recent.clear()
             return cmd
         self._moving_out = m
-        self._handle_vel = moved / (self.control_dt_s * max(1, len(self._recent) - 1)) * m
+        self._handle_vel = speed * m
         self._held += 1
         self.held_releases += 1
         self.active_steps += 1
