@@ -108,6 +108,9 @@ class EpisodeResult:
     pull_assist_backed: int | None = None
     #: ... steps whose EE orientation it turned a quarter turn (``PullAssistConfig.roll_snap_m``).
     pull_assist_rolled: int | None = None
+    #: ... steps whose EE target it kept from pulling out while the fingers closed
+    #: (``PullAssistConfig.close_pin_steps``).
+    pull_assist_pinned: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
@@ -120,6 +123,7 @@ class EpisodeResult:
                 "pull_assist_centred": self.pull_assist_centred,
                 "pull_assist_backed": self.pull_assist_backed,
                 "pull_assist_rolled": self.pull_assist_rolled,
+                "pull_assist_pinned": self.pull_assist_pinned,
             }
         )
         return {
@@ -354,6 +358,7 @@ def run_episode(
         res.pull_assist_centred = int(assist.centred_steps)
         res.pull_assist_backed = int(assist.backed_steps)
         res.pull_assist_rolled = int(assist.rolled_steps)
+        res.pull_assist_pinned = int(assist.pinned_steps)
     return res
 
 

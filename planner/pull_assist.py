@@ -13,7 +13,8 @@ for :attr:`PullAssistConfig.settle_steps` steps, the fingers have stopped, and t
 lead points out of the closed panel); the others say when they act:
 
 * the lead (EE target less the measured EE) is lengthened to at least
-  :attr:`PullAssistConfig.lead_min_m`. Optionally (:attr:`PullAssistConfig.outward_floor`) it
+  :attr:`PullAssistConfig.lead_min_m` and shortened to at most
+  :attr:`PullAssistConfig.lead_max_m`. Optionally (:attr:`PullAssistConfig.outward_floor`) it
   is also turned out of the closed panel where it points along it: every part's handle starts
   to move out of the panel, and a student stalled on a top-hinged flap was seen pushing it
   straight up. On the test screen that helped the flaps and cost the side doors, so it is off
@@ -40,7 +41,13 @@ lead points out of the closed panel); the others say when they act:
   With :attr:`PullAssistConfig.back_follow` the base also walks back with a held handle that
   comes toward it, from the pull's first steps: a wide side door swings into the front of the
   trunk before the EE has come in;
-* on a handle with a long side (a bar or a U-handle, not a knob), while the EE is within
+* on a handle with a long side (a bar or a U-handle, not a knob), while the fingers close
+  (:attr:`PullAssistConfig.close_pin_steps`), the EE target is kept from moving out of the
+  closed panel past the deepest the EE has reached since the command turned to "close": the
+  student starts its pull while the fingers close, and the handle, sliding along the
+  frictionless pads, reaches the fingertips before they meet, so the tip hooks land on its front
+  (docs/planner.md, "Stage 36");
+* on a handle with a long side, while the EE is within
   :attr:`PullAssistConfig.roll_snap_m` of the handle or the gripper is closed, an EE
   orientation command whose dorsal-palmar axis (z) lies far from the handle's long axis
   is turned a quarter turn about its approach axis: the student was seen approaching a
@@ -52,7 +59,7 @@ the actor's alpha), so it is deployable. It is not part of the paper's method; t
 planner runs it by default (:func:`openheart.planners.make_planner`, ``openheart eval``,
 ``openheart run``; off with ``--no-pull-assist``), because with it the committed checkpoint
 opens more of the test objects on the legged robot (docs/planner.md, "Stage 28", "Stage 29",
-"Stage 31" to "Stage 34"). The planner's observation still records the student's own action.
+"Stage 31" to "Stage 36"). The planner's observation still records the student's own action.
 """
 
 from __future__ import annotations
@@ -86,6 +93,10 @@ BACK_FOLLOW_MIN_MPS = 0.01
 class PullAssistConfig:
     """Attributes:
     lead_min_m: the shortest lead [m] of a held outward pull (the teacher's is 0.06).
+    lead_max_m: the longest lead [m] of a held outward pull, at least ``lead_min_m``: a student
+        held back by ``close_pin_steps`` while the fingers close commands its EE well out, and
+        that lead, sent whole once the pull starts, throws the EE out along the frictionless pads
+        and the handle past the tip hooks (docs/planner.md, "Stage 36"); 0: not capped.
     settle_steps: the gripper command must have been "close" more than this many steps before
         a pull counts as held.
     settle_mps: ... and the fingers must close no faster than this [m/s] (from open they take
@@ -160,6 +171,15 @@ class PullAssistConfig:
         quarter turn about its approach axis (x), the way that brings z nearest the long axis
         as :func:`planner.scripted.handle_frame` signs it (the teacher's grasp); 0: off.
     roll_snap_cos: see ``roll_snap_m``.
+    close_pin_steps: on a handle with a long side (a bar or a U-handle, not a knob), for up to
+        this many steps after the gripper command turns to "close", while the fingers are still
+        closing (the held test above not yet met), the EE target is kept from moving out of the
+        closed panel past the deepest the EE has been since then: the student starts its pull
+        while the fingers close, so the handle slides along the frictionless pads to the
+        fingertips before they meet, and the tip hooks close on its front instead of behind it.
+        A knob's thin head held that deep slides the pads' length to the hooks once the pull
+        starts and leaves the pads along their free axis, so knobs are left alone
+        (docs/planner.md, "Stage 36"); 0: off.
     """
 
     lead_min_m: float = 0.05
@@ -183,10 +203,17 @@ class PullAssistConfig:
     hold_min_x_m: float = 0.2
     roll_snap_m: float = 0.1
     roll_snap_cos: float = 0.5
+    close_pin_steps: int = 30
+    lead_max_m: float = 0.06
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
             raise ConfigError(f"pull assist lead_min_m {self.lead_min_m}: in (0, 0.15] m")
+        if self.lead_max_m != 0.0 and not self.lead_min_m <= self.lead_max_m <= 1.0:
+            raise ConfigError(
+                f"pull assist lead_max_m {self.lead_max_m}: 0 (not capped) or in [lead_min_m, 1] m"
+                f" (lead_min_m {self.lead_min_m})"
+            )
         if not -1.0 <= self.pass_below <= 1.0:
             raise ConfigError(f"pull assist pass_below {self.pass_below}: a cosine in [-1, 1]")
         if self.outward_floor < 0.0:
@@ -209,6 +236,8 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist roll_snap_m {self.roll_snap_m}: in [0, 1] m")
         if not 0.0 <= self.roll_snap_cos <= 1.0:
             raise ConfigError(f"pull assist roll_snap_cos {self.roll_snap_cos}: a cosine in [0, 1]")
+        if self.close_pin_steps < 0:
+            raise ConfigError(f"pull assist close_pin_steps {self.close_pin_steps}: >= 0")
         if not 0.0 <= self.back_follow <= 5.0:
             raise ConfigError(f"pull assist back_follow {self.back_follow}: in [0, 5]")
         if not -1.0 <= self.back_follow_rise_max <= 1.0:
@@ -233,6 +262,8 @@ class PullAssist:
             ``back_follow``).
         rolled_steps: steps of the episode whose EE orientation it turned a quarter turn
             (``roll_snap_m``).
+        pinned_steps: steps of the episode whose EE target it kept from pulling out while the
+            fingers closed (``close_pin_steps``).
     """
 
     control_dt_s = 0.02
@@ -249,6 +280,7 @@ class PullAssist:
         self._prev_finger: float | None = None
         self._moving_out: np.ndarray | None = None
         self._handle_vel: np.ndarray | None = None  # a held handle's velocity over the window [m/s], world
+        self._close_anchor: np.ndarray | None = None  # the deepest EE since the command turned to "close", world
         self._held = 0
         self._fk_state: RobotState | None = None  # the state whose arm pose _fk_pose holds
         self._fk_pose: tuple[np.ndarray, np.ndarray] | None = None
@@ -257,6 +289,7 @@ class PullAssist:
         self.centred_steps = 0
         self.backed_steps = 0
         self.rolled_steps = 0
+        self.pinned_steps = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
@@ -267,12 +300,13 @@ class PullAssist:
         self._recent.clear()
         self._closed_steps, self._prev_finger = 0, None
         self._moving_out, self._held, self._grasp_motion = None, 0, None
-        self._handle_vel = None
+        self._handle_vel, self._close_anchor = None, None
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
         self.backed_steps = 0
         self.rolled_steps = 0
+        self.pinned_steps = 0
 
     def _arm(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
         """The EE's position and rotation in the base frame, read once per state (a step's
@@ -391,8 +425,16 @@ class PullAssist:
         self._prev_finger = finger
         holding = self._closed_steps > cfg.settle_steps and finger >= cfg.hold_finger_min_m and speed < cfg.settle_mps
         self._moving_out = self._handle_vel = None
+        if self._closed_steps == 0 or cfg.close_pin_steps == 0:
+            self._close_anchor = None
+        elif self._normal is not None:
+            ee = self.ee_world(state)
+            if self._close_anchor is None or float((ee - self._close_anchor) @ self._normal) < 0.0:
+                self._close_anchor = ee  # the deepest the EE has been into the panel since the command turned
         if not holding or self._normal is None:
             self._recent.clear()
+            if cmd.gripper_close and self._bar is not None and 0 < self._closed_steps <= cfg.close_pin_steps:
+                return self._pinned(cmd, state)
             return cmd
         ee = self.ee_world(state)
         m, ee_speed = self._motion_out(ee)
@@ -415,10 +457,27 @@ class PullAssist:
                 u = (1.0 - cfg.follow_weight) * u + cfg.follow_weight * m
                 u = u / max(float(np.linalg.norm(u)), 1e-9)
         reach = max(length, cfg.lead_min_m)
+        if cfg.lead_max_m > 0.0:
+            reach = min(reach, cfg.lead_max_m)
         if cfg.speed_max_mps > 0.0 and ee_speed > cfg.speed_max_mps:
             reach *= cfg.speed_max_mps / ee_speed
         goal = ee + reach * u
         self.active_steps += 1
+        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+
+    def _pinned(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE target's part out of the closed panel kept at most at the deepest the
+        EE has been since the command turned to "close" (``close_pin_steps``): the fingers close
+        before the pull."""
+        assert self._normal is not None and self._close_anchor is not None
+        base = np.asarray(state.base_pos_world, dtype=float)
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        goal = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
+        out = float((goal - self._close_anchor) @ self._normal)
+        if out <= 0.0:
+            return cmd
+        self.pinned_steps += 1
+        goal = goal - out * self._normal
         return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
 
     def _motion_out(self, ee: np.ndarray) -> tuple[np.ndarray | None, float]:

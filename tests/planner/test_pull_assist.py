@@ -56,11 +56,12 @@ def _lead(assist: PullAssist, state: RobotState, cmd: Command) -> np.ndarray:
 
 
 def _held(assist: PullAssist, base: np.ndarray) -> RobotState:
-    """Reset, then the steps closing on the handle, so the next step holds it."""
+    """Reset, then the steps closing on the handle (pressing into it, as the close phase does),
+    so the next step holds it."""
     assist.reset(_perception())
     s = _state(base)
     for _ in range(assist.config.settle_steps):
-        c = _command(assist, s, 0.01 * NORMAL)
+        c = _command(assist, s, -0.01 * NORMAL)
         assert assist(c, s) is c
     return s
 
@@ -95,14 +96,15 @@ def test_a_lead_along_the_panel_is_turned_out_of_it() -> None:
 
 
 def test_commands_that_are_not_a_held_outward_pull_pass_unchanged() -> None:
-    assist = PullAssist()
+    # Neither the close-phase pin nor the lead cap (tested below): this is the held test alone.
+    assist = PullAssist(PullAssistConfig(close_pin_steps=0, lead_max_m=0.0))
     base = np.array([-0.6, -0.2, 0.33])
     s = _held(assist, base)  # the first settle_steps closed steps pass: the fingers are closing
     inward = _command(assist, s, -0.01 * NORMAL)
     assert assist(inward, s) is inward  # pressing into the handle, as the close phase does
     open_cmd = _command(assist, s, 0.01 * NORMAL, close=False)
     assert assist(open_cmd, s) is open_cmd  # letting go
-    picky = PullAssist(PullAssistConfig(hold_finger_min_m=0.02, settle_steps=1))
+    picky = PullAssist(PullAssistConfig(hold_finger_min_m=0.02, settle_steps=1, close_pin_steps=0))
     picky.reset(_perception())
     s_empty = _state(base, finger_q=spec.FINGER_PAD_INSET_M + 0.005)  # fingers 1 cm apart
     for _ in range(3):
@@ -250,7 +252,7 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
     a student letting go of the swinging part is held back. Fingers still closing from open
     (0.1-0.16 m/s near the end of the close) do not count (docs/planner.md, "Stage 33")."""
     assert PullAssistConfig().settle_mps == 0.1
-    cfg = PullAssistConfig(window_steps=3, hold_steps=4)
+    cfg = PullAssistConfig(window_steps=3, hold_steps=4, close_pin_steps=0)
     assist = PullAssist(cfg)
     base = np.array([-0.6, -0.2, 0.33])
     _held(assist, base)
@@ -264,7 +266,7 @@ def test_closed_fingers_jiggling_on_a_swinging_handle_still_hold_it() -> None:
     out = assist(_command(assist, s, -0.02 * NORMAL, close=False), s)
     assert out.gripper_close and assist.held_releases == 1
     # The old bound (0.02 m/s) read the same jiggle as closing fingers: no pull, no hold.
-    strict = PullAssist(PullAssistConfig(window_steps=3, hold_steps=4, settle_mps=0.02))
+    strict = PullAssist(PullAssistConfig(window_steps=3, hold_steps=4, settle_mps=0.02, close_pin_steps=0))
     _held(strict, base)
     for k in range(cfg.window_steps + 1):
         s = _state(base + 0.003 * k * motion, finger_q=HOLD_Q + 0.0005 * (k % 2))
@@ -617,3 +619,69 @@ def test_a_grasp_across_a_horizontal_handle_is_turned_a_quarter_turn_onto_it() -
         PullAssistConfig(roll_snap_m=-0.1)
     with pytest.raises(ConfigError, match="roll_snap_cos"):
         PullAssistConfig(roll_snap_cos=1.5)
+
+
+def test_while_the_fingers_close_the_ee_target_does_not_pull_out_past_the_deepest_ee() -> None:
+    """The student starts its pull while the fingers still close: with ``close_pin_steps`` the
+    target's part out of the panel is held at the deepest the EE has reached since the command
+    turned to "close"; along the panel and into it the command passes as sent."""
+    cfg = PullAssistConfig(close_pin_steps=5)
+    assist = PullAssist(cfg)
+    assist.reset(_perception())
+    base = np.array([-0.6, -0.2, 0.33])
+    s = _state(base)
+    deep = _state(base - 0.01 * NORMAL)  # the EE 1 cm further into the panel
+    along = np.array([0.0, 0.004, 0.0])
+    first = assist(_command(assist, s, 0.03 * NORMAL + along), s)  # the step the command turns
+    np.testing.assert_allclose(_lead(assist, s, first), along, atol=1e-9)
+    assist(_command(assist, deep, -0.005 * NORMAL), deep)  # pressing in passes; the EE got deeper
+    out = assist(_command(assist, s, 0.02 * NORMAL), s)  # back where it was, pulling out 2 cm
+    np.testing.assert_allclose(_lead(assist, s, out), -0.01 * NORMAL, atol=1e-9)  # held at the deepest
+    inward = _command(assist, s, -0.02 * NORMAL)
+    assert assist(inward, s) is inward
+    assert assist.pinned_steps == 2
+    for _ in range(cfg.close_pin_steps - 4):
+        assist(_command(assist, s, 0.02 * NORMAL), s)
+    late = _command(assist, s, 0.02 * NORMAL)  # past close_pin_steps the student's pull passes
+    assert assist(late, s) is late
+    assert assist.pinned_steps == 3
+    opened = _command(assist, s, 0.02 * NORMAL, close=False)
+    assert assist(opened, s) is opened
+    # A new close starts a new anchor at the EE where it turns.
+    again = assist(_command(assist, s, 0.02 * NORMAL), s)
+    np.testing.assert_allclose(_lead(assist, s, again), np.zeros(3), atol=1e-9)
+    # On by default (30 steps) on a long-sided handle; on a knob, and with 0, the same pull passes.
+    assert PullAssistConfig().close_pin_steps == 30
+    default = PullAssist()
+    default.reset(_perception())
+    default(_command(default, s, 0.03 * NORMAL), s)
+    assert default.pinned_steps == 1
+    mid = BAR.mean(axis=0)
+    knob = PullAssist()
+    knob.reset(ObjectPerception(_box(tuple(mid - KNOB_HALF), tuple(mid + KNOB_HALF)), PANEL, base, s.base_quat_xyzw))
+    off = PullAssist(PullAssistConfig(close_pin_steps=0))
+    off.reset(_perception())
+    for passing in (knob, off):
+        c = _command(passing, s, 0.03 * NORMAL)
+        assert passing(c, s) is c and passing.pinned_steps == 0
+    with pytest.raises(ConfigError, match="close_pin_steps"):
+        PullAssistConfig(close_pin_steps=-1)
+
+
+def test_a_held_pulls_long_lead_is_capped_at_lead_max() -> None:
+    base = np.array([-0.6, -0.2, 0.33])
+    lead = np.array([-0.12, 0.05, 0.0])  # 13 cm out and along the panel
+    capped = PullAssist(PullAssistConfig(lead_max_m=0.06))
+    s = _held(capped, base)
+    got = _lead(capped, s, capped(_command(capped, s, lead), s))
+    assert np.linalg.norm(got) == pytest.approx(0.06, abs=1e-9)
+    np.testing.assert_allclose(got / np.linalg.norm(got), lead / np.linalg.norm(lead), atol=1e-9)
+    short = _lead(capped, s, capped(_command(capped, s, 0.01 * NORMAL), s))
+    assert np.linalg.norm(short) == pytest.approx(0.05, abs=1e-9)  # lead_min_m still lengthens
+    assert PullAssistConfig().lead_max_m == 0.06  # the default
+    free = PullAssist(PullAssistConfig(lead_max_m=0.0))  # 0: the student's lead is sent whole
+    s = _held(free, base)
+    assert np.linalg.norm(_lead(free, s, free(_command(free, s, lead), s))) == pytest.approx(0.13, abs=1e-9)
+    for bad in (0.03, -0.1, 2.0):  # below lead_min_m, negative, beyond reach
+        with pytest.raises(ConfigError, match="lead_max_m"):
+            PullAssistConfig(lead_max_m=bad)
