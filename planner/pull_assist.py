@@ -427,7 +427,7 @@ class PullAssist:
         self._moving_out = self._handle_vel = None
         if self._closed_steps == 0 or cfg.close_pin_steps == 0:
             self._close_anchor = None
-        elif self._normal is not None:
+        elif self._bar is not None and self._normal is not None:
             ee = self.ee_world(state)
             if self._close_anchor is None or float((ee - self._close_anchor) @ self._normal) < 0.0:
                 self._close_anchor = ee  # the deepest the EE has been into the panel since the command turned
