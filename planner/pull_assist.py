@@ -89,6 +89,19 @@ KNOB_CENTRE_HINGE_COS = 0.8
 BACK_FOLLOW_MIN_MPS = 0.01
 
 
+def _goal_world(cmd: Command, state: RobotState) -> np.ndarray:
+    """The command's EE target in the world (it is sent in the base's heading frame)."""
+    r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+    return np.asarray(state.base_pos_world, dtype=float) + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
+
+
+def _with_goal(cmd: Command, state: RobotState, goal: np.ndarray, close: bool | None = None) -> Command:
+    """``cmd`` with its EE target set to the world point ``goal`` (and its gripper to ``close``)."""
+    r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+    ee_pos = r_wh.T @ (goal - np.asarray(state.base_pos_world, dtype=float))
+    return replace(cmd, ee_pos_m=ee_pos, gripper_close=cmd.gripper_close if close is None else close)
+
+
 @dataclass(frozen=True)
 class PullAssistConfig:
     """Attributes:
@@ -177,8 +190,8 @@ class PullAssistConfig:
         closed panel past the deepest the EE has been since then: the student starts its pull
         while the fingers close, so the handle slides along the frictionless pads to the
         fingertips before they meet, and the tip hooks close on its front instead of behind it.
-        A knob's thin head held that deep slides the pads' length to the hooks once the pull
-        starts and leaves the pads along their free axis, so knobs are left alone
+        A knob's thin head held that deep slides to the hooks once the pull starts and leaves
+        the pads along their free axis, so knobs are left alone
         (docs/planner.md, "Stage 36"); 0: off.
     """
 
@@ -405,14 +418,12 @@ class PullAssist:
             size = float(np.linalg.norm(hinge))
             if size < 1e-9 or abs(float(hinge @ free)) < KNOB_CENTRE_HINGE_COS * size:
                 return cmd
-        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
-        goal = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
+        goal = _goal_world(cmd, state)
         shift = float(np.clip((self._knob_centre - goal) @ free, -KNOB_CENTRE_SHIFT_MAX_M, KNOB_CENTRE_SHIFT_MAX_M))
         if shift == 0.0:
             return cmd
         self.centred_steps += 1
-        goal = goal + shift * free
-        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+        return _with_goal(cmd, state, goal + shift * free)
 
     def _assist(self, cmd: Command, state: RobotState) -> Command:
         cfg = self.config
@@ -440,9 +451,7 @@ class PullAssist:
         m, ee_speed = self._motion_out(ee)
         if m is not None:
             self._handle_vel = ee_speed * m
-        base = np.asarray(state.base_pos_world, dtype=float)
-        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
-        lead = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float) - ee
+        lead = _goal_world(cmd, state) - ee
         length = float(np.linalg.norm(lead))
         if length < 1e-6 or float(lead @ self._normal) < cfg.pass_below * length:
             return cmd  # pressing into the panel: closing on the handle, or pushing the part shut
@@ -461,24 +470,20 @@ class PullAssist:
             reach = min(reach, cfg.lead_max_m)
         if cfg.speed_max_mps > 0.0 and ee_speed > cfg.speed_max_mps:
             reach *= cfg.speed_max_mps / ee_speed
-        goal = ee + reach * u
         self.active_steps += 1
-        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+        return _with_goal(cmd, state, ee + reach * u)
 
     def _pinned(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with its EE target's part out of the closed panel kept at most at the deepest the
         EE has been since the command turned to "close" (``close_pin_steps``): the fingers close
         before the pull."""
         assert self._normal is not None and self._close_anchor is not None
-        base = np.asarray(state.base_pos_world, dtype=float)
-        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
-        goal = base + r_wh @ np.asarray(cmd.ee_pos_m, dtype=float)
+        goal = _goal_world(cmd, state)
         out = float((goal - self._close_anchor) @ self._normal)
         if out <= 0.0:
             return cmd
         self.pinned_steps += 1
-        goal = goal - out * self._normal
-        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, cmd.gripper_close, cmd.seq, cmd.stamp_s)
+        return _with_goal(cmd, state, goal - out * self._normal)
 
     def _motion_out(self, ee: np.ndarray) -> tuple[np.ndarray | None, float]:
         """Record ``ee``; the unit direction of its motion over the window where that is at
@@ -512,7 +517,4 @@ class PullAssist:
         self.held_releases += 1
         self.active_steps += 1
         self._closed_steps += 1
-        base = np.asarray(state.base_pos_world, dtype=float)
-        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
-        goal = ee + cfg.lead_min_m * self._moving_out
-        return Command(r_wh.T @ (goal - base), cmd.ee_quat_xyzw, cmd.base_vel, True, cmd.seq, cmd.stamp_s)
+        return _with_goal(cmd, state, ee + cfg.lead_min_m * self._moving_out, close=True)
