@@ -5,9 +5,14 @@ Scenarios (all lockstep at the physics rate, 500 Hz, one QP per step):
 * **stand**: 30 s (quick: 6 s) with the EE held at a sequence of targets; trunk height error and
   EE error, each after 1.5 s of settling per target.
 * **trot**: 0.3 m/s forward with a fixed EE target; EE error after 1.5 s.
-* **pull**: gripper closed, a horizontal force toward -x of the heading frame at the EE body for
-  5 s, for increasing forces; ``pull_n_held`` is the largest force held without a fall, with the
-  EE within 5 cm of its target and the trunk within 5 cm of where it started.
+* **pull**: gripper closed, a horizontal force at the EE body for 5 s, for increasing forces;
+  ``pull_n_held`` is the largest force toward -x of the heading frame (toward the trunk: as if
+  the hand were dragged back, or pressed on something that gives) held without a fall, with the
+  EE within 5 cm of its target and the trunk within 5 cm of where it started;
+  ``pull_out_n_held`` the same toward +x (toward the object: the force a handle that resists
+  being pulled out puts on the gripper while the robot opens it). The QP's force estimate
+  compensates the second in full and the first not at all (``WbcConfig.ee_force_push_max_n``),
+  so the first is held by the EE task's feedback alone.
 * **episodes**: random piecewise-constant commands (vx in [-0.3, 0.6] m/s, vy in [-0.3, 0.3] m/s,
   yaw rate in [-0.8, 0.8] rad/s, EE targets across the reachable workspace, gripper open or
   closed; each held 1-3 s, some segments standing still) plus random trunk pushes.
@@ -31,6 +36,7 @@ from controllers.kinematics import ee_pose_heading
 from controllers.simloop import SimLoop
 from controllers.wbc import WbcConfig, WholeBodyQP
 from openheart.contracts import Command
+from openheart.errors import ConfigError
 from openheart.provenance import machine, versions
 
 #: Reachable EE workspace in the heading frame: position box [m] and orientation (roll, pitch, yaw) box [rad].
@@ -127,8 +133,14 @@ def bench_trot(cfg: WbcConfig, duration_s: float) -> dict[str, float]:
     }
 
 
-def pull_once(cfg: WbcConfig, force_n: float, duration_s: float) -> dict[str, float | bool]:
-    """Grip, then pull with ``force_n`` toward -x of the heading frame for ``duration_s``."""
+def pull_once(
+    cfg: WbcConfig, force_n: float, duration_s: float, toward: str = "trunk"
+) -> dict[str, float | bool | str]:
+    """Grip, then pull the EE with ``force_n`` for ``duration_s``, ``toward`` the trunk (-x of the
+    heading frame) or the ``object`` (+x)."""
+    if toward not in ("trunk", "object"):
+        raise ConfigError(f"pull toward {toward!r}: trunk or object")
+    sign = -1.0 if toward == "trunk" else 1.0
     loop = _new_loop(cfg)
     state = loop.reset()
     pos, quat = ee_pose_heading(state)
@@ -141,7 +153,7 @@ def pull_once(cfg: WbcConfig, force_n: float, duration_s: float) -> dict[str, fl
         t = i * dt
         s = loop.world.robot_state()
         f = force_n * min(1.0, max(0.0, (t - grip_s) / ramp_s))
-        loop.set_ee_force_heading(s, np.array([-f, 0.0, 0.0]))
+        loop.set_ee_force_heading(s, np.array([sign * f, 0.0, 0.0]))
         rec = loop.step(cmd)
         if t > grip_s + ramp_s + 0.5:
             ee_max = max(ee_max, rec.ee_err_m)
@@ -149,7 +161,7 @@ def pull_once(cfg: WbcConfig, force_n: float, duration_s: float) -> dict[str, fl
         if loop.fell:
             break
     held = (not loop.fell) and ee_max < 0.05 and drift_max < 0.05
-    return {"force_n": force_n, "held": held, "ee_err_max_m": ee_max, "base_drift_max_m": drift_max}
+    return {"force_n": force_n, "toward": toward, "held": held, "ee_err_max_m": ee_max, "base_drift_max_m": drift_max}
 
 
 def run_episode(
@@ -206,9 +218,10 @@ def run(args: argparse.Namespace) -> int:
     out: dict[str, object] = {"seed": int(args.seed), "quick": bool(args.quick)}
     out.update(bench_stand(cfg, p.stand_s, rng))
     out.update(bench_trot(cfg, p.trot_s))
-    pulls = [pull_once(cfg, f, p.pull_s) for f in p.pull_forces_n]
-    held = [float(r["force_n"]) for r in pulls if r["held"]]
-    out["pull_n_held"] = max(held) if held else 0.0
+    pulls = [pull_once(cfg, f, p.pull_s, toward) for toward in ("trunk", "object") for f in p.pull_forces_n]
+    for key, toward in (("pull_n_held", "trunk"), ("pull_out_n_held", "object")):
+        held = [float(r["force_n"]) for r in pulls if r["held"] and r["toward"] == toward]
+        out[key] = max(held) if held else 0.0
     out["pull_runs"] = pulls
 
     steps: list[float] = []

@@ -18,7 +18,8 @@ from controllers.wbc import WholeBodyQP
 from openheart.contracts import Command
 from openheart.render import Renderer, grid, write_png
 
-#: (start time [s], base velocity, EE position in the heading frame, EE rpy, gripper closed, pull [N]).
+#: (start time [s], base velocity, EE position in the heading frame, EE rpy, gripper closed, pull [N]:
+#: the force a handle that resists being pulled out puts on the gripper, toward +x of the heading frame).
 SCRIPT = (
     (0.0, (0.4, 0.0, 0.0), None, (0.0, 0.0, 0.0), False, 0.0),
     (2.0, (0.2, 0.0, 0.6), None, (0.0, 0.0, 0.0), False, 0.0),
@@ -47,7 +48,7 @@ def render_strip(out_dir: Path, width: int = 480, height: int = 360) -> Path:
                 gripper_close=close,
             )
             s = loop.world.robot_state()
-            loop.set_ee_force_heading(s, np.array([-pull, 0.0, 0.0]))
+            loop.set_ee_force_heading(s, np.array([pull, 0.0, 0.0]))
             loop.step(cmd)
             if any(abs(t - ts) < dt / 2 for ts in SNAP_TIMES_S):
                 base = loop.world.data.xpos[loop.world.idx.base_body].copy()

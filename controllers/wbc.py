@@ -122,6 +122,14 @@ class WbcConfig:
         ee_force_leak_s: leak time constant of the estimate while the gripper is closed [s]: an
             error that persists because the EE is blocked (pressing on a handle, not pulled by it)
             cannot wind the estimate up to its bound.
+        ee_force_push_max_n: bound on the estimate's part that pushes the EE back toward the trunk
+            [N] (horizontally, along the trunk-to-EE direction), the force a closed part or a wall
+            gives when the EE presses on it. A handle resisting a pull gives the opposite sign.
+            Compensating a push only makes the arm press harder on what blocks it: with the gripper
+            closed on a part shut against the EE target, the estimate would wind up to
+            ``ee_force_max_n``, the arm press on the part with 55-65 N for seconds, and the trunk sink
+            until the rear feet lift (``docs/planner.md``, "Stage 37"). ``inf``: unbounded (before
+            stage 37).
         ee_force_vertical: whether the estimate has a vertical component. Off by default: handle
             forces while pulling are mostly horizontal, and a vertical estimate against a rigid
             handle feeds back through the contact (the arm pushes down harder the more it is blocked).
@@ -164,6 +172,7 @@ class WbcConfig:
     ee_force_max_n: float = 45.0
     ee_force_decay_s: float = 0.2
     ee_force_leak_s: float = 2.0
+    ee_force_push_max_n: float = 0.0
     ee_force_vertical: bool = False
     grasp_wrist_yaw: bool = True
     grasp_wrist_cos: float = 0.85
@@ -173,6 +182,8 @@ class WbcConfig:
     def __post_init__(self) -> None:
         if not 0.0 <= self.grasp_wrist_cos <= 1.0:
             raise ConfigError(f"grasp_wrist_cos {self.grasp_wrist_cos}: in [0, 1]")
+        if not self.ee_force_push_max_n >= 0.0:
+            raise ConfigError(f"ee_force_push_max_n {self.ee_force_push_max_n}: a force >= 0 [N] (inf: unbounded)")
 
 
 @dataclass(frozen=True)
@@ -437,6 +448,7 @@ class WholeBodyQP:
             self._ee_force_est = _limit_norm(
                 leak * self._ee_force_est - cfg.ee_force_gain_n_per_m_s * err_w * dt, cfg.ee_force_max_n
             )
+            self._ee_force_est = _limit_push(self._ee_force_est, T_ee[:3, 3] - q[:3], cfg.ee_force_push_max_n)
         else:
             self._ee_force_est *= max(0.0, 1.0 - dt / cfg.ee_force_decay_s)
         f_ext = R_wh @ self._expected_ee_force_heading_n + self._ee_force_est
@@ -600,6 +612,20 @@ class WholeBodyQP:
             qp_s=qp_s, step_s=time.perf_counter() - t0, success=bool(result.success), stance=stance, walking=walking
         )
         return out
+
+
+def _limit_push(force: np.ndarray, trunk_to_ee: np.ndarray, max_push: float) -> np.ndarray:
+    """``force`` with its part along the horizontal EE-to-trunk direction at most ``max_push``
+    (a force whose horizontal direction cannot be told, EE over the trunk, is kept)."""
+    u = np.array([trunk_to_ee[0], trunk_to_ee[1], 0.0])
+    n = _norm(u)
+    if n < 1e-6:
+        return force
+    u /= n
+    push = -float(force @ u)
+    if push <= max_push:
+        return force
+    return force + (push - max_push) * u
 
 
 def _limit_norm(x: np.ndarray, max_norm: float) -> np.ndarray:

@@ -83,9 +83,69 @@ def test_turns_in_place(loop: SimLoop) -> None:
     assert yaw == pytest.approx(wz * turn_s, rel=0.1)
 
 
-def test_holds_a_20_newton_pull_for_5_seconds() -> None:
-    result = pull_once(WbcConfig(), 20.0, 5.0)
+def test_holds_a_40_newton_handle_force_for_5_seconds() -> None:
+    """The force a handle that resists being pulled out puts on the gripper (toward the object)
+    is compensated by the force estimate: the EE stays within a centimetre."""
+    result = pull_once(WbcConfig(), 40.0, 5.0, toward="object")
     assert result["held"], result
+    assert result["ee_err_max_m"] < 0.015, result  # measured 9.9 mm
+
+
+def test_holds_a_20_newton_pull_toward_the_trunk_for_5_seconds() -> None:
+    """A force that drags the EE back toward the trunk is not compensated (it is what a closed part
+    the EE presses on gives); the EE task's feedback alone holds 20 N."""
+    result = pull_once(WbcConfig(), 20.0, 5.0, toward="trunk")
+    assert result["held"], result
+    unbounded = pull_once(WbcConfig(ee_force_push_max_n=float("inf")), 20.0, 5.0, toward="trunk")
+    assert unbounded["held"] and unbounded["ee_err_max_m"] < 0.01, unbounded  # measured 4.4 mm
+    assert result["ee_err_max_m"] > 3 * unbounded["ee_err_max_m"], (result, unbounded)  # measured 47 mm
+
+
+def test_pull_direction_is_checked() -> None:
+    with pytest.raises(ConfigError, match="trunk or object"):
+        pull_once(WbcConfig(), 20.0, 0.1, toward="up")
+
+
+def test_force_estimate_does_not_push_on_what_blocks_the_ee() -> None:
+    """With the gripper closed and the EE held back by a force toward the trunk, as a closed part
+    the EE target lies behind does, the estimate's push stays at ``ee_force_push_max_n``; unbounded
+    (before "Stage 37") it winds up to the EE's error over the leak."""
+    for bound, lo, hi in ((0.0, -0.5, 0.5), (float("inf"), 15.0, 45.0)):
+        loop = SimLoop(WholeBodyQP(config=WbcConfig(ee_force_push_max_n=bound)))
+        state = loop.reset()
+        pos, quat = ee_pose_heading(state)
+        for _ in range(1000):
+            s = loop.world.robot_state()
+            loop.set_ee_force_heading(s, np.array([-30.0, 0.0, 0.0]))
+            loop.step(_cmd(pos, quat, close=True))
+        ctrl = loop.controller
+        assert isinstance(ctrl, WholeBodyQP)
+        s = loop.world.robot_state()
+        R, _ = s.T_world_heading()
+        push = -float((R.T @ ctrl.ee_force_estimate_world_n)[0])
+        assert lo <= push <= hi, (bound, push)
+
+
+def test_limit_push_bounds_only_the_part_toward_the_trunk() -> None:
+    from controllers.wbc import _limit_push
+
+    ahead = np.array([0.5, 0.0, 0.1])  # EE 0.5 m in front of the trunk
+    pull = np.array([30.0, 5.0, 0.0])  # the handle holds the EE toward the object
+    assert _limit_push(pull, ahead, 0.0) == pytest.approx(pull)
+    push = np.array([-30.0, 5.0, 2.0])
+    assert _limit_push(push, ahead, 0.0) == pytest.approx([0.0, 5.0, 2.0])  # sideways and vertical kept
+    assert _limit_push(push, ahead, 10.0) == pytest.approx([-10.0, 5.0, 2.0])
+    assert _limit_push(push, ahead, float("inf")) == pytest.approx(push)
+    side = np.array([0.0, -0.4, 0.0])  # EE to the right: a push is +y
+    assert _limit_push(np.array([3.0, 20.0, 0.0]), side, 5.0) == pytest.approx([3.0, 5.0, 0.0])
+    assert _limit_push(push, np.array([0.0, 0.0, 0.3]), 0.0) == pytest.approx(push)  # EE over the trunk
+
+
+def test_push_bound_is_validated() -> None:
+    with pytest.raises(ConfigError, match="ee_force_push_max_n"):
+        WbcConfig(ee_force_push_max_n=-1.0)
+    with pytest.raises(ConfigError, match="ee_force_push_max_n"):
+        WbcConfig(ee_force_push_max_n=float("nan"))
 
 
 def test_gripper_closes_and_opens(loop: SimLoop) -> None:
