@@ -121,7 +121,8 @@ class WbcConfig:
         ee_force_decay_s: time constant with which the estimate decays while the gripper is open [s].
         ee_force_leak_s: leak time constant of the estimate while the gripper is closed [s]: an
             error that persists because the EE is blocked (pressing on a handle, not pulled by it)
-            cannot wind the estimate up to its bound.
+            winds the estimate up only to ``gain x error x leak`` (6000 N/m: the 45 N bound at 7.5 mm
+            of error; the push part is bounded by ``ee_force_push_max_n``).
         ee_force_push_max_n: bound on the estimate's part that pushes the EE back toward the trunk
             [N] (horizontally, along the trunk-to-EE direction), the force a closed part or a wall
             gives when the EE presses on it. A handle resisting a pull gives the opposite sign.

@@ -257,8 +257,14 @@ def test_grasp_wrist_yaw_turns_the_wrists_bending_axis_upright_on_a_horizontal_p
 def test_grasp_wrist_yaw_holds_the_pinch_against_a_yaw_torque() -> None:
     """A part turning about a vertical hinge turns a horizontal pinch about its free axis: with the
     wrist's bending axis upright the EE keeps its yaw under a 4 N m torque about the vertical (the
-    folded wrist, whose yaw rests on the waist and a near-singular roll pair, is turned over)."""
-    loop = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=True)))
+    folded wrist, whose yaw rests on the waist and a near-singular roll pair, is turned over).
+
+    The torque also drags the free EE back toward the trunk, and what holds it there is the force
+    estimate's push part, which the default leaves uncompensated since "Stage 37": with
+    ``ee_force_push_max_n=0`` this free pinch turns over too (1.50 rad, against 0.40 with the push
+    compensated). A pinched knob's door holds the EE in place; side-door knobs opened as often
+    with the bound (docs/controller.md, "Manipulation under load")."""
+    loop = SimLoop(WholeBodyQP(config=WbcConfig(grasp_wrist_yaw=True, ee_force_push_max_n=float("inf"))))
     loop.reset()
     cmd = _cmd(np.array([0.45, 0.0, 0.48]), np.array([0.0, 0.0, 0.0, 1.0]), close=True)
     for _ in range(750):
