@@ -128,7 +128,7 @@ class WbcConfig:
             gives when the EE presses on it. A handle resisting a pull gives the opposite sign.
             Compensating a push only makes the arm press harder on what blocks it: with the gripper
             closed on a part shut against the EE target, the estimate would wind up to
-            ``ee_force_max_n``, the arm press on the part with 55-65 N for seconds, and the trunk sink
+            ``ee_force_max_n``, the arm press on the part with 55-67 N for seconds, and the trunk sink
             until the rear feet lift (``docs/planner.md``, "Stage 37"). ``inf``: unbounded (before
             stage 37).
         ee_force_vertical: whether the estimate has a vertical component. Off by default: handle
