@@ -600,6 +600,18 @@ def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> Episode
     return res
 
 
+def controller_record(cfg: EvalConfig) -> dict[str, Any] | None:
+    """The whole-body QP's settings an eval of ``cfg`` runs with, in full (the defaults with
+    ``cfg.controller_set`` applied), as the report records them; ``None`` off the QP. A report that
+    lists only the overrides does not say what a later default change left it running with."""
+    if cfg.low_level != "qp":
+        return None
+    from controllers.wbc import WbcConfig
+    from openheart.overrides import apply_overrides
+
+    return asdict(apply_overrides(WbcConfig(), cfg.controller_set, "controller"))
+
+
 def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers: int = 1) -> dict[str, Any]:
     """Run ``cfg.episodes`` episodes per object of ``cfg.split``; returns the summary dict.
 
@@ -633,6 +645,9 @@ def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers
     bar.close()
     out = summarize(results, cfg.low_level, cfg.split)
     out["config"] = asdict(cfg)
+    controller = controller_record(cfg)
+    if controller is not None:
+        out["controller"] = controller
     out["per_object"] = {
         o.name: float(np.mean([r.open_fraction for r in results if r.object == o.name])) for _, o in objs
     }

@@ -1,0 +1,28 @@
+"""The eval report records the whole-body QP's whole configuration, not only its overrides."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import pytest
+
+from controllers.wbc import WbcConfig
+from openheart.errors import ConfigError
+from openheart.evaluation import EvalConfig, controller_record
+
+
+def test_a_qp_report_records_the_resolved_controller_config() -> None:
+    full = controller_record(EvalConfig(low_level="qp"))
+    assert full == dataclasses.asdict(WbcConfig())
+    assert full is not None and full["ee_force_push_max_n"] == 0.0 and full["grasp_wrist_yaw"] is True
+    old = controller_record(EvalConfig(low_level="qp", controller_set=("ee_force_push_max_n=inf",)))
+    assert old is not None and old["ee_force_push_max_n"] == float("inf")
+    assert {k for k in full if full[k] != old[k]} == {"ee_force_push_max_n"}
+    assert json.loads(json.dumps(old))["ee_force_push_max_n"] == float("inf")  # the report stays readable
+    assert controller_record(EvalConfig(low_level="ideal")) is None
+
+
+def test_a_bad_controller_setting_is_refused() -> None:
+    with pytest.raises(ConfigError, match="ee_force_push_max_n"):
+        controller_record(EvalConfig(low_level="qp", controller_set=("ee_force_push_max_n=-3",)))
