@@ -107,9 +107,9 @@ def test_pull_direction_is_checked() -> None:
 
 
 def test_force_estimate_does_not_push_on_what_blocks_the_ee() -> None:
-    """With the gripper closed and the EE held back by a force toward the trunk, as a closed part
-    the EE target lies behind does, the estimate's push stays at ``ee_force_push_max_n``; unbounded
-    (before "Stage 37") it winds up to the EE's error over the leak."""
+    """With the gripper closed and the EE held back by a force toward the trunk, as a shut part
+    does when the EE target lies inside it, the estimate's push stays at ``ee_force_push_max_n``;
+    unbounded (before "Stage 37") it winds up to compensate the force."""
     for bound, lo, hi in ((0.0, -0.5, 0.5), (float("inf"), 15.0, 45.0)):
         loop = SimLoop(WholeBodyQP(config=WbcConfig(ee_force_push_max_n=bound)))
         state = loop.reset()
