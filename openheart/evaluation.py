@@ -22,7 +22,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import asdict, dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import mujoco
 import numpy as np
@@ -33,6 +33,9 @@ from openheart.errors import ConfigError, ObjectFileError
 from openheart.provenance import machine, versions
 from openheart.world import FloorWrench
 from robots import spec
+
+if TYPE_CHECKING:
+    from controllers.wbc import WbcConfig
 
 SUCCESS_FRACTION = 0.33
 EPISODE_S = 15.0
@@ -274,10 +277,7 @@ def run_episode(
         q[3:7] = Rotation.from_euler("z", yaw).as_quat()
         world.set_q_pinocchio(q)
         if low_level == "qp":
-            from controllers.wbc import WbcConfig
-            from openheart.overrides import apply_overrides
-
-            ctrl = make_low_level(low_level, config=apply_overrides(WbcConfig(), controller_set, "controller"))
+            ctrl = make_low_level(low_level, config=controller_config(controller_set))
         else:
             ctrl = make_low_level(low_level)
         ctrl.reset(world.robot_state())
@@ -600,16 +600,22 @@ def _run(cfg: EvalConfig, obj: Any, planner: Planner, i: int, e: int) -> Episode
     return res
 
 
-def controller_record(cfg: EvalConfig) -> dict[str, Any] | None:
-    """The whole-body QP's settings an eval of ``cfg`` runs with, in full (the defaults with
-    ``cfg.controller_set`` applied), as the report records them; ``None`` off the QP. A report that
-    lists only the overrides does not say what a later default change left it running with."""
-    if cfg.low_level != "qp":
-        return None
+def controller_config(controller_set: tuple[str, ...] = ()) -> WbcConfig:
+    """The whole-body QP's :class:`controllers.wbc.WbcConfig` with the ``FIELD=VALUE`` overrides
+    ``controller_set`` applied (a bad one refused with :class:`ConfigError`)."""
     from controllers.wbc import WbcConfig
     from openheart.overrides import apply_overrides
 
-    return asdict(apply_overrides(WbcConfig(), cfg.controller_set, "controller"))
+    return apply_overrides(WbcConfig(), controller_set, "controller")
+
+
+def controller_record(cfg: EvalConfig) -> dict[str, Any] | None:
+    """The whole-body QP's settings an eval of ``cfg`` runs with, in full
+    (:func:`controller_config`), as the report records them; ``None`` off the QP. A report that
+    lists only the overrides does not say what a later default change left it running with."""
+    if cfg.low_level != "qp":
+        return None
+    return asdict(controller_config(cfg.controller_set))
 
 
 def evaluate(cfg: EvalConfig, make_planner: Any, progress: bool = False, workers: int = 1) -> dict[str, Any]:

@@ -230,18 +230,15 @@ def trace(
     --controller-set`` takes them."""
     if every < 0:
         raise ConfigError(f"--every {every}: a step count >= 0")
-    from openheart.evaluation import episode_seed, run_episode
+    from openheart.evaluation import controller_config, episode_seed, run_episode
     from planner.articulated import list_objects
 
     if low_level not in ("ideal", "qp"):
         raise ConfigError(f"--low-level {low_level!r}: ideal or qp")
     if controller_set:
-        from controllers.wbc import WbcConfig
-        from openheart.overrides import apply_overrides
-
         if low_level != "qp":
             raise ConfigError("--controller-set applies to --low-level qp only")
-        apply_overrides(WbcConfig(), controller_set, "controller")  # refused before any episode
+        controller_config(tuple(controller_set))  # refused before any episode
     catalogue = {o.name: (i, o) for i, o in enumerate(list_objects(split))}
     if list(objects) == ["all"]:
         objects = list(catalogue)
