@@ -114,6 +114,11 @@ class EpisodeResult:
     #: ... steps whose EE target it kept from pulling out while the fingers closed
     #: (``PullAssistConfig.close_pin_steps``).
     pull_assist_pinned: int | None = None
+    #: ... steps whose EE target it sent onto the grasp point of a handle the student stood still
+    #: in front of, or whose close it kept (``PullAssistConfig.finish_still_steps``) ...
+    pull_assist_finished: int | None = None
+    #: ... and the closes it sent there (``PullAssistConfig.finish_close_m``).
+    pull_assist_finish_closes: int | None = None
 
     def record(self) -> dict[str, Any]:
         """The per-episode line of the JSON report."""
@@ -127,6 +132,8 @@ class EpisodeResult:
                 "pull_assist_backed": self.pull_assist_backed,
                 "pull_assist_rolled": self.pull_assist_rolled,
                 "pull_assist_pinned": self.pull_assist_pinned,
+                "pull_assist_finished": self.pull_assist_finished,
+                "pull_assist_finish_closes": self.pull_assist_finish_closes,
             }
         )
         return {
@@ -359,6 +366,8 @@ def run_episode(
         res.pull_assist_backed = int(assist.backed_steps)
         res.pull_assist_rolled = int(assist.rolled_steps)
         res.pull_assist_pinned = int(assist.pinned_steps)
+        res.pull_assist_finished = int(assist.finished_steps)
+        res.pull_assist_finish_closes = int(assist.finish_closes)
     return res
 
 

@@ -87,6 +87,9 @@ KNOB_CENTRE_MOTION_MAX = 0.3
 KNOB_CENTRE_HINGE_COS = 0.8
 #: ``back_follow``: the least speed [m/s] at which the held handle comes toward the base.
 BACK_FOLLOW_MIN_MPS = 0.01
+#: ``finish_still_steps``: the finisher's grasp point lies this far behind the handle centre [m]
+#: (the feedback teacher's ``depth_m``).
+FINISH_DEPTH_M = 0.004
 
 
 def _goal_world(cmd: Command, state: RobotState) -> np.ndarray:
@@ -218,6 +221,12 @@ class PullAssistConfig:
     roll_snap_cos: float = 0.5
     close_pin_steps: int = 30
     lead_max_m: float = 0.06
+    finish_still_steps: int = 50
+    finish_near_m: float = 0.08
+    finish_across_m: float = 0.03
+    finish_still_m: float = 0.01
+    finish_close_m: float = 0.02
+    finish_latch_steps: int = 75
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -255,6 +264,14 @@ class PullAssistConfig:
             raise ConfigError(f"pull assist back_follow {self.back_follow}: in [0, 5]")
         if not -1.0 <= self.back_follow_rise_max <= 1.0:
             raise ConfigError(f"pull assist back_follow_rise_max {self.back_follow_rise_max}: in [-1, 1]")
+        if self.finish_still_steps < 0 or self.finish_latch_steps < 0:
+            raise ConfigError(
+                f"pull assist finish_still_steps {self.finish_still_steps} / finish_latch_steps"
+                f" {self.finish_latch_steps}: >= 0"
+            )
+        for name in ("finish_near_m", "finish_across_m", "finish_still_m", "finish_close_m"):
+            if not 0.0 <= getattr(self, name) <= 0.3:
+                raise ConfigError(f"pull assist {name} {getattr(self, name)}: in [0, 0.3] m")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -295,6 +312,10 @@ class PullAssist:
         self._handle_vel: np.ndarray | None = None  # a held handle's velocity over the window [m/s], world
         self._close_anchor: np.ndarray | None = None  # the deepest EE since the command turned to "close", world
         self._held = 0
+        self._still: deque[np.ndarray] = deque(maxlen=max(1, self.config.finish_still_steps) + 1)
+        self._finishing = False
+        self._latch = 0  # steps left of a close the finisher sent (finish_close_m)
+        self._hc: np.ndarray | None = None  # the closed handle's centre, world
         self._fk_state: RobotState | None = None  # the state whose arm pose _fk_pose holds
         self._fk_pose: tuple[np.ndarray, np.ndarray] | None = None
         self.active_steps = 0
@@ -303,6 +324,8 @@ class PullAssist:
         self.backed_steps = 0
         self.rolled_steps = 0
         self.pinned_steps = 0
+        self.finished_steps = 0
+        self.finish_closes = 0
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
@@ -314,6 +337,11 @@ class PullAssist:
         self._closed_steps, self._prev_finger = 0, None
         self._moving_out, self._held, self._grasp_motion = None, 0, None
         self._handle_vel, self._close_anchor = None, None
+        self._hc = None if frame is None else frame.centre
+        self._still.clear()
+        self._finishing, self._latch = False, 0
+        self.finished_steps = 0
+        self.finish_closes = 0
         self.active_steps = 0
         self.held_releases = 0
         self.centred_steps = 0
@@ -336,6 +364,8 @@ class PullAssist:
         """``cmd`` with its EE position changed where a held outward pull is under way, or
         where it closes on a knob off the knob's centre; ``alpha_b``: the alpha the planner's
         actor sees (base frame), for ``knob_centre_along_hinge``."""
+        if self.config.finish_still_steps > 0 and self._hc is not None and self._normal is not None:
+            cmd = self._finished(cmd, state)
         out = self._assist(cmd, state)
         if self.config.roll_snap_m > 0.0 and self._bar is not None:
             out = self._rolled(out, state)
@@ -347,6 +377,46 @@ class PullAssist:
         if self.config.back_x_m > 0.0 or self.config.back_follow > 0.0:
             out = self._backed(out, state)
         return out
+
+    def _finished(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE target sent onto the grasp point where the student, its gripper open,
+        has stood still in front of the handle (``finish_still_steps``), and closed there
+        (``finish_close_m``), the close then kept for ``finish_latch_steps``."""
+        cfg = self.config
+        assert self._hc is not None and self._normal is not None
+        ee = self.ee_world(state)
+        e = ee - self._hc
+        along = float(e @ self._normal)
+        if cmd.gripper_close:
+            self._still.clear()
+            self._finishing, self._latch = False, 0
+            return cmd
+        if self._latch > 0:
+            self._latch -= 1
+            self.finished_steps += 1
+            if self._closed_steps > cfg.settle_steps:  # the fingers have closed: pull out of the panel
+                return _with_goal(cmd, state, ee + cfg.lead_min_m * self._normal, close=True)
+            return _with_goal(cmd, state, self._hc - FINISH_DEPTH_M * self._normal, close=True)
+        lateral = float(np.linalg.norm(e - along * self._normal))
+        self._still.append(ee)
+        if not (-FINISH_DEPTH_M <= along <= cfg.finish_near_m and lateral <= cfg.finish_across_m):
+            self._still.clear()
+            self._finishing = False
+            return cmd
+        if not self._finishing:
+            if len(self._still) <= cfg.finish_still_steps:
+                return cmd
+            if float(np.linalg.norm(ee - self._still[0])) > cfg.finish_still_m:
+                return cmd
+            self._finishing = True
+        self.finished_steps += 1
+        close = cfg.finish_close_m > 0.0 and along <= cfg.finish_close_m
+        if close:
+            self._latch = cfg.finish_latch_steps
+            self.finish_closes += 1
+            self._finishing = False
+            self._still.clear()
+        return _with_goal(cmd, state, self._hc - FINISH_DEPTH_M * self._normal, close=close or None)
 
     def _rolled(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with its EE orientation turned a quarter turn about its approach axis where its
