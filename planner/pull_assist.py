@@ -52,7 +52,18 @@ lead points out of the closed panel); the others say when they act:
   orientation command whose dorsal-palmar axis (z) lies far from the handle's long axis
   is turned a quarter turn about its approach axis: the student was seen approaching a
   horizontal handle with the fingers spread along it, as for a side door's vertical bar, and
-  stalling with both fingers against its front (docs/planner.md, "Stage 34").
+  stalling with both fingers against its front (docs/planner.md, "Stage 34");
+* while the student's gripper is open and its EE has stood still for
+  :attr:`PullAssistConfig.finish_still_steps` steps (1 s) within
+  :attr:`PullAssistConfig.finish_near_m` in front of the closed handle and
+  :attr:`PullAssistConfig.finish_across_m` of its normal line, the EE target is sent onto the
+  grasp point (4 mm behind the handle centre, as the feedback teacher's), and once the EE is
+  within :attr:`PullAssistConfig.finish_close_m` of the centre along the normal the gripper is
+  closed and kept closed for :attr:`PullAssistConfig.finish_latch_steps` steps: on the grasp
+  point while the fingers close, then pulling out of the panel, where the held-pull filters
+  above take it on. The student was seen waiting, aligned, 2-7 cm in front of a handle for the
+  last 9-10 s of an episode, its EE target on its measured EE, just outside the 2 cm at which
+  the teacher it imitates closes (docs/planner.md, "Stage 38").
 
 It reads only what the planner observes (the robot's state, the closed object's cuboids and
 the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
@@ -196,6 +207,22 @@ class PullAssistConfig:
         A knob's thin head held that deep slides to the hooks once the pull starts and leaves
         the pads along their free axis, so knobs are left alone
         (docs/planner.md, "Stage 36"); 0: off.
+    finish_still_steps: while the student's gripper command is open and its measured EE has
+        moved at most ``finish_still_m`` over this many steps, within ``finish_near_m`` in front
+        of the closed handle's centre along the panel normal (from 4 mm behind it) and
+        ``finish_across_m`` of its normal line, the EE target is set to the grasp point, 4 mm
+        behind the centre (the feedback teacher's ``depth_m``), until the EE leaves that region
+        or the student closes; 0: off. The student was seen waiting there, aligned and open,
+        for the rest of an episode (docs/planner.md, "Stage 38").
+    finish_near_m, finish_across_m, finish_still_m: see ``finish_still_steps`` [m].
+    finish_close_m: ... and once the EE is within this of the centre along the normal (the
+        feedback teacher's ``close_m``) the gripper is closed, and kept closed against the
+        student's "open" for ``finish_latch_steps`` steps: the EE target on the grasp point
+        until the fingers have closed for ``settle_steps``, then ``lead_min_m`` out of the
+        closed panel (the held-pull filters then lengthen and turn it as for the student's own
+        pull, and ``hold_steps`` keeps a handle that still comes out held past the latch); a
+        close of the student's own ends the latch; 0: the EE is sent on, never closed.
+    finish_latch_steps: see ``finish_close_m``.
     """
 
     lead_min_m: float = 0.05
@@ -294,6 +321,10 @@ class PullAssist:
             (``roll_snap_m``).
         pinned_steps: steps of the episode whose EE target it kept from pulling out while the
             fingers closed (``close_pin_steps``).
+        finished_steps: steps of the episode whose EE target it sent onto the grasp point of a
+            handle the student stood still in front of, or whose close it kept
+            (``finish_still_steps``).
+        finish_closes: closes it sent there (``finish_close_m``).
     """
 
     control_dt_s = 0.02
@@ -361,8 +392,9 @@ class PullAssist:
         return np.asarray(state.base_pos_world, dtype=float) + quat_to_matrix(state.base_quat_xyzw) @ p_b
 
     def __call__(self, cmd: Command, state: RobotState, alpha_b: np.ndarray | None = None) -> Command:
-        """``cmd`` with its EE position changed where a held outward pull is under way, or
-        where it closes on a knob off the knob's centre; ``alpha_b``: the alpha the planner's
+        """``cmd`` with its EE position changed where a held outward pull is under way, where
+        it closes on a knob off the knob's centre, or where the student stands still in front of
+        the handle (``finish_still_steps``); ``alpha_b``: the alpha the planner's
         actor sees (base frame), for ``knob_centre_along_hinge``."""
         if self.config.finish_still_steps > 0 and self._hc is not None and self._normal is not None:
             cmd = self._finished(cmd, state)

@@ -187,6 +187,7 @@ def test_the_eval_records_the_assisted_steps_and_refuses_bad_settings(tmp_path: 
     rec = run_episode(obj, planner, "ideal", seed=0, episode_s=0.1).record()
     assert rec["pull_assist_steps"] == 0  # 0.1 s: no grasp yet
     assert rec["pull_assist_rolled"] == 0  # far from the handle, open
+    assert rec["pull_assist_finished"] == 0 and rec["pull_assist_finish_closes"] == 0
     with pytest.raises(ConfigError, match="grasp_wrist_cos"):  # the QP's overrides reach the episode
         run_episode(obj, planner, "qp", seed=0, episode_s=0.02, controller_set=("grasp_wrist_cos=2",))
     with pytest.raises(SystemExit, match="follow_weight"):
@@ -685,3 +686,85 @@ def test_a_held_pulls_long_lead_is_capped_at_lead_max() -> None:
     for bad in (0.03, -0.1, 2.0):  # below lead_min_m, negative, beyond reach
         with pytest.raises(ConfigError, match="lead_max_m"):
             PullAssistConfig(lead_max_m=bad)
+
+
+def _ee_at(assist: PullAssist, point: np.ndarray, finger_q: float = HOLD_Q) -> RobotState:
+    """A state (yaw 0.3, the arm at zero) whose measured EE lies at the world point ``point``."""
+    b0 = np.array([-0.6, -0.2, 0.33])
+    return _state(b0 + point - assist.ee_world(_state(b0)), finger_q=finger_q)
+
+
+def test_a_student_standing_still_in_front_of_the_handle_is_sent_onto_it_and_closed_there() -> None:
+    """finish_still_steps: the student's gripper open, its EE still within finish_near_m in front
+    of the handle and finish_across_m of its normal line for that many steps, the EE target goes
+    to the grasp point (4 mm behind the handle centre); within finish_close_m of the centre along
+    the normal the gripper closes, and that close is kept for finish_latch_steps: on the grasp
+    point while the fingers close, then a pull lead_min_m out of the panel."""
+    cfg = PullAssistConfig(finish_still_steps=5, finish_latch_steps=14, close_pin_steps=0)
+    assist = PullAssist(cfg)
+    assist.reset(_perception())
+    centre = BAR.mean(axis=0)
+    grasp = centre - 0.004 * NORMAL
+    front = _ee_at(assist, centre + 0.05 * NORMAL + np.array([0.0, 0.01, 0.0]))  # 5 cm out, 1 cm aside
+    for _ in range(cfg.finish_still_steps):
+        c = _command(assist, front, np.zeros(3), close=False)
+        assert assist(c, front) is c  # not yet still for finish_still_steps
+    sent = assist(_command(assist, front, np.zeros(3), close=False), front)
+    np.testing.assert_allclose(_lead(assist, front, sent) + assist.ee_world(front), grasp, atol=1e-9)
+    assert not sent.gripper_close  # 5 cm out: beyond finish_close_m
+    near = _ee_at(assist, centre + 0.015 * NORMAL)
+    sent = assist(_command(assist, near, np.zeros(3), close=False), near)
+    assert sent.gripper_close and assist.finish_closes == 1
+    for k in range(cfg.finish_latch_steps):  # the student still says "open"
+        sent = assist(_command(assist, near, np.zeros(3), close=False), near)
+        assert sent.gripper_close
+        goal = _lead(assist, near, sent) + assist.ee_world(near)
+        if k < cfg.settle_steps:  # the fingers close on the grasp point
+            np.testing.assert_allclose(goal, grasp, atol=1e-9)
+        else:  # then the pull: out of the panel (lead_min_m, as a held pull's)
+            np.testing.assert_allclose(_lead(assist, near, sent), cfg.lead_min_m * NORMAL, atol=1e-9)
+    assert assist.finished_steps == 2 + cfg.finish_latch_steps
+    c = _command(assist, near, np.zeros(3), close=False)
+    assert assist(c, near) is c  # the latch has run out and the handle does not move: it opens
+
+
+def test_the_finisher_leaves_a_moving_a_distant_or_a_closing_student_alone() -> None:
+    cfg = PullAssistConfig(finish_still_steps=5)
+    centre = BAR.mean(axis=0)
+    assist = PullAssist(cfg)
+    assist.reset(_perception())
+    # Moving toward the handle, 3 mm a step: never still over the window.
+    for k in range(20):
+        s = _ee_at(assist, centre + (0.08 - 0.003 * k) * NORMAL)
+        c = _command(assist, s, np.zeros(3), close=False)
+        assert assist(c, s) is c
+    # Still, but beside the handle's normal line (4 cm across), or farther out than finish_near_m.
+    for point in (centre + 0.04 * NORMAL + np.array([0.0, 0.0, 0.04]), centre + 0.1 * NORMAL):
+        assist.reset(_perception())
+        s = _ee_at(assist, point)
+        for _ in range(20):
+            c = _command(assist, s, np.zeros(3), close=False)
+            assert assist(c, s) is c
+    assert assist.finished_steps == 0
+    # A student that closes by itself ends the latch: its own "open" then passes.
+    assist.reset(_perception())
+    s = _ee_at(assist, centre + 0.01 * NORMAL)
+    for _ in range(cfg.finish_still_steps + 1):
+        sent = assist(_command(assist, s, np.zeros(3), close=False), s)
+    assert sent.gripper_close and assist.finish_closes == 1
+    assist(_command(assist, s, -0.01 * NORMAL), s)
+    c = _command(assist, s, np.zeros(3), close=False)
+    assert assist(c, s) is c
+    # 0 turns it off; without finish_close_m it only sends the EE onto the grasp point.
+    off = PullAssist(PullAssistConfig(finish_still_steps=0))
+    push = PullAssist(PullAssistConfig(finish_still_steps=5, finish_close_m=0.0))
+    for other in (off, push):
+        other.reset(_perception())
+        for _ in range(20):
+            sent = other(_command(other, s, np.zeros(3), close=False), s)
+        assert not sent.gripper_close and other.finish_closes == 0
+    assert off.finished_steps == 0 and push.finished_steps == 20 - cfg.finish_still_steps
+    assert PullAssistConfig().finish_still_steps == 50 and PullAssistConfig().finish_close_m == 0.02
+    for bad in ({"finish_still_steps": -1}, {"finish_close_m": 0.5}, {"finish_near_m": -0.01}):
+        with pytest.raises(ConfigError, match="finish_"):
+            PullAssistConfig(**bad)
