@@ -207,6 +207,27 @@ def run_episode(
     return loop, vel_err, ee_err
 
 
+def episode_figures(
+    steps: list[float], qps: list[float], vel_err: list[np.ndarray], ee_err: list[float]
+) -> dict[str, float | None]:
+    """The random-command episodes' figures: mean velocity and EE errors, the step's median and
+    p99 and the QP's median [ms]; ``None`` (JSON null) where no episode measured them."""
+
+    def mean(x: list[float]) -> float | None:
+        return float(np.mean(x)) if x else None
+
+    ve = np.array(vel_err).reshape(-1, 3)
+    return {
+        "vx_err_mps": mean(list(ve[:, 0])),
+        "vy_err_mps": mean(list(ve[:, 1])),
+        "yaw_err_radps": mean(list(ve[:, 2])),
+        "ee_err_episodes_m": mean(ee_err),
+        "step_ms_median": 1e3 * float(np.median(steps)) if steps else None,
+        "step_ms_p99": 1e3 * float(np.percentile(steps, 99)) if steps else None,
+        "qp_ms_median": 1e3 * float(np.median(qps)) if qps else None,
+    }
+
+
 def run(args: argparse.Namespace) -> int:
     """Entry point of ``openheart bench controller``; prints one JSON object to stdout."""
     from tqdm import tqdm
@@ -239,20 +260,13 @@ def run(args: argparse.Namespace) -> int:
         falls += int(loop.fell)
         violations += loop.violations
         bar.set_postfix(falls=falls)
-    ve_arr = np.array(vel_err) if vel_err else np.full((1, 3), np.nan)
     out.update(
         {
             "episodes": p.episodes,
             "episode_s": p.episode_s,
             "falls": falls,
             "torque_limit_violations": violations,
-            "vx_err_mps": float(np.mean(ve_arr[:, 0])),
-            "vy_err_mps": float(np.mean(ve_arr[:, 1])),
-            "yaw_err_radps": float(np.mean(ve_arr[:, 2])),
-            "ee_err_episodes_m": float(np.mean(ee_err)) if ee_err else float("nan"),
-            "step_ms_median": 1e3 * float(np.median(steps)) if steps else float("nan"),
-            "step_ms_p99": 1e3 * float(np.percentile(steps, 99)) if steps else float("nan"),
-            "qp_ms_median": 1e3 * float(np.median(qps)) if qps else float("nan"),
+            **episode_figures(steps, qps, vel_err, ee_err),
             "control_hz": 1.0 / cfg.control_dt_s,
             "wall_s": time.perf_counter() - t0,
             "machine": machine(),
@@ -284,7 +298,8 @@ def step_response(cfg: WbcConfig, axis: int, v_from: float, v_to: float, hold_s:
 
     The measured heading-frame velocity is averaged over 0.1 s (a trot half-cycle is 0.15 s);
     ``rise_s`` is the time from the step until that average has covered 90 % of the change,
-    ``acc`` the change divided by ``rise_s`` ([m/s^2] or [rad/s^2]).
+    ``acc`` the change divided by ``rise_s`` ([m/s^2] or [rad/s^2]); ``rise_s`` is ``None`` and
+    ``acc`` 0 where the average never gets there.
     """
     loop = _new_loop(cfg)
     state = loop.reset()
@@ -303,14 +318,14 @@ def step_response(cfg: WbcConfig, axis: int, v_from: float, v_to: float, hold_s:
     after = smooth[n:] - v_from
     change = v_to - v_from
     reached = np.flatnonzero(after * np.sign(change) >= 0.9 * abs(change))
-    rise_s = float((reached[0] + 1) * dt) if reached.size else float("nan")
+    rise_s = float((reached[0] + 1) * dt) if reached.size else None  # None (JSON null): not reached
     peak = float(np.max(after * np.sign(change)))
     return {
         "axis": _AXES[axis],
         "from": v_from,
         "to": v_to,
         "rise_s": rise_s,
-        "acc": abs(change) / rise_s if reached.size else 0.0,
+        "acc": abs(change) / rise_s if rise_s is not None else 0.0,
         "overshoot": max(0.0, peak - abs(change)),
         "fell": bool(loop.fell),
     }

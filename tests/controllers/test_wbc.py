@@ -211,6 +211,22 @@ def test_trunk_follows_a_forward_velocity_step_quickly() -> None:
     assert r["acc"] > 1.5
 
 
+def test_the_bench_reports_figures_no_episode_measured_as_null() -> None:
+    """``openheart bench controller --episodes 0``: the episode figures are JSON null, not NaN
+    (which strict JSON readers refuse); measured ones are the means, medians and p99."""
+    import json
+
+    from controllers.bench import episode_figures
+
+    none = episode_figures([], [], [], [])
+    assert set(none.values()) == {None}
+    json.dumps(none, allow_nan=False)
+    got = episode_figures([0.001, 0.003], [0.0005], [np.array([0.1, 0.2, 0.3]), np.array([0.3, 0.0, 0.1])], [0.01])
+    assert got["vx_err_mps"] == pytest.approx(0.2) and got["yaw_err_radps"] == pytest.approx(0.2)
+    assert got["step_ms_median"] == pytest.approx(2.0) and got["qp_ms_median"] == pytest.approx(0.5)
+    assert got["ee_err_episodes_m"] == pytest.approx(0.01)
+
+
 def _roll_pair(q: np.ndarray) -> tuple[float, float]:
     return float(q[7 + spec.JOINT_NAMES.index("forearm_roll")]), float(q[7 + spec.JOINT_NAMES.index("wrist_rotate")])
 
