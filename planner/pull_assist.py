@@ -56,14 +56,16 @@ lead points out of the closed panel); the others say when they act:
 * while the student's gripper is open and its EE has stood still for
   :attr:`PullAssistConfig.finish_still_steps` steps (1 s) within
   :attr:`PullAssistConfig.finish_near_m` in front of the closed handle and
-  :attr:`PullAssistConfig.finish_across_m` of its normal line, the EE target is sent onto the
-  grasp point (4 mm behind the handle centre, as the feedback teacher's), and once the EE is
+  :attr:`PullAssistConfig.finish_across_m` of its normal line (of its long axis on a bar or a
+  U-handle), the EE target is sent onto the grasp point (4 mm behind the handle centre, as the
+  feedback teacher's; on a long handle, at the EE's place along it), and once the EE is
   within :attr:`PullAssistConfig.finish_close_m` of the centre along the normal the gripper is
   closed and kept closed for :attr:`PullAssistConfig.finish_latch_steps` steps: on the grasp
   point while the fingers close, then pulling out of the panel, where the held-pull filters
   above take it on. The student was seen waiting, aligned, 2-7 cm in front of a handle for the
   last 9-10 s of an episode, its EE target on its measured EE, just outside the 2 cm at which
-  the teacher it imitates closes (docs/planner.md, "Stage 38").
+  the teacher it imitates closes, or 10-12 cm out and 2-4 cm along a drawer's bar
+  (docs/planner.md, "Stage 38").
 
 It reads only what the planner observes (the robot's state, the closed object's cuboids and
 the actor's alpha), so it is deployable. It is not part of the paper's method; the learned
@@ -101,6 +103,8 @@ BACK_FOLLOW_MIN_MPS = 0.01
 #: ``finish_still_steps``: the finisher's grasp point lies this far behind the handle centre [m]
 #: (the feedback teacher's ``depth_m``).
 FINISH_DEPTH_M = 0.004
+#: ... and on a long-sided handle at least this far from its ends [m] (a U-handle's posts).
+FINISH_END_MARGIN_M = 0.02
 
 
 def _goal_world(cmd: Command, state: RobotState) -> np.ndarray:
@@ -207,12 +211,14 @@ class PullAssistConfig:
         A knob's thin head held that deep slides to the hooks once the pull starts and leaves
         the pads along their free axis, so knobs are left alone
         (docs/planner.md, "Stage 36"); 0: off.
-    finish_still_steps: while the student's gripper command is open and its measured EE has
-        moved at most ``finish_still_m`` over this many steps, within ``finish_near_m`` in front
-        of the closed handle's centre along the panel normal (from 4 mm behind it) and
+    finish_still_steps: while the student's gripper command is open and its measured EE lies at
+        most ``finish_still_m`` from where it was this many steps before, within ``finish_near_m``
+        in front of the closed handle's centre along the panel normal (from 4 mm behind it) and
         ``finish_across_m`` of its normal line, the EE target is set to the grasp point, 4 mm
         behind the centre (the feedback teacher's ``depth_m``), until the EE leaves that region
-        or the student closes; 0: off. The student was seen waiting there, aligned and open,
+        or the student closes; 0: off. On a long-sided handle the region is ``finish_across_m``
+        of its long axis, between its ends, and the grasp point lies at the EE's place along it
+        (at least ``FINISH_END_MARGIN_M`` from the ends). The student was seen waiting there, aligned and open,
         for the rest of an episode (docs/planner.md, "Stage 38").
     finish_near_m, finish_across_m, finish_still_m: see ``finish_still_steps`` [m].
     finish_close_m: ... and once the EE is within this of the centre along the normal (the
@@ -249,7 +255,7 @@ class PullAssistConfig:
     close_pin_steps: int = 30
     lead_max_m: float = 0.06
     finish_still_steps: int = 50
-    finish_near_m: float = 0.08
+    finish_near_m: float = 0.15
     finish_across_m: float = 0.03
     finish_still_m: float = 0.01
     finish_close_m: float = 0.02
@@ -347,6 +353,8 @@ class PullAssist:
         self._finishing = False
         self._latch = 0  # steps left of a close the finisher sent (finish_close_m)
         self._hc: np.ndarray | None = None  # the closed handle's centre, world
+        self._bar_half = 0.0  # a long-sided handle's half length along its long axis [m]
+        self._grasp: np.ndarray | None = None  # the finisher's grasp point, world
         self._fk_state: RobotState | None = None  # the state whose arm pose _fk_pose holds
         self._fk_pose: tuple[np.ndarray, np.ndarray] | None = None
         self.active_steps = 0
@@ -369,6 +377,11 @@ class PullAssist:
         self._moving_out, self._held, self._grasp_motion = None, 0, None
         self._handle_vel, self._close_anchor = None, None
         self._hc = None if frame is None else frame.centre
+        self._bar_half = 0.0
+        if self._bar is not None:
+            corners = np.asarray(perception.handle_corners_world, dtype=float)
+            self._bar_half = float(np.max(np.abs((corners - self._bar[0]) @ self._bar[1])))
+        self._grasp = None
         self._still.clear()
         self._finishing, self._latch = False, 0
         self.finished_steps = 0
@@ -423,15 +436,15 @@ class PullAssist:
             self._still.clear()
             self._finishing, self._latch = False, 0
             return cmd
-        if self._latch > 0:
+        if self._latch > 0 and self._grasp is not None:
             self._latch -= 1
             self.finished_steps += 1
             if self._closed_steps > cfg.settle_steps:  # the fingers have closed: pull out of the panel
                 return _with_goal(cmd, state, ee + cfg.lead_min_m * self._normal, close=True)
-            return _with_goal(cmd, state, self._hc - FINISH_DEPTH_M * self._normal, close=True)
-        lateral = float(np.linalg.norm(e - along * self._normal))
+            return _with_goal(cmd, state, self._grasp, close=True)
+        grasp = self._grasp_point(e, along)
         self._still.append(ee)
-        if not (-FINISH_DEPTH_M <= along <= cfg.finish_near_m and lateral <= cfg.finish_across_m):
+        if grasp is None or not -FINISH_DEPTH_M <= along <= cfg.finish_near_m:
             self._still.clear()
             self._finishing = False
             return cmd
@@ -442,13 +455,32 @@ class PullAssist:
                 return cmd
             self._finishing = True
         self.finished_steps += 1
+        self._grasp = grasp
         close = cfg.finish_close_m > 0.0 and along <= cfg.finish_close_m
         if close:
             self._latch = cfg.finish_latch_steps
             self.finish_closes += 1
             self._finishing = False
             self._still.clear()
-        return _with_goal(cmd, state, self._hc - FINISH_DEPTH_M * self._normal, close=close or None)
+        return _with_goal(cmd, state, grasp, close=close or None)
+
+    def _grasp_point(self, e: np.ndarray, along: float) -> np.ndarray | None:
+        """The finisher's grasp point for an EE at ``e`` from the handle centre (``along`` the
+        normal), 4 mm behind the handle: on a knob its centre, on a long-sided handle the point
+        of its long axis nearest the EE (at least ``FINISH_END_MARGIN_M`` from its ends);
+        ``None`` where the EE is farther than ``finish_across_m`` across that line or axis, or
+        beyond a long handle's ends."""
+        assert self._hc is not None and self._normal is not None
+        off = e - along * self._normal
+        at = self._hc - FINISH_DEPTH_M * self._normal
+        if self._bar is None:
+            return at if float(np.linalg.norm(off)) <= self.config.finish_across_m else None
+        long_axis = self._bar[1]
+        s = float(off @ long_axis)
+        if abs(s) > self._bar_half or float(np.linalg.norm(off - s * long_axis)) > self.config.finish_across_m:
+            return None
+        reach = max(self._bar_half - FINISH_END_MARGIN_M, 0.0)
+        return at + float(np.clip(s, -reach, reach)) * long_axis
 
     def _rolled(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with its EE orientation turned a quarter turn about its approach axis where its

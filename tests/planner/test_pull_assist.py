@@ -728,6 +728,41 @@ def test_a_student_standing_still_in_front_of_the_handle_is_sent_onto_it_and_clo
     assert assist(c, near) is c  # the latch has run out and the handle does not move: it opens
 
 
+def test_on_a_long_handle_the_finisher_grasps_where_the_ee_stands_along_it() -> None:
+    """On a bar the grasp point is the point of its long axis nearest the EE, kept 2 cm from
+    its ends; on a knob, its centre (within finish_across_m of its normal line only)."""
+    cfg = PullAssistConfig(finish_still_steps=3, finish_close_m=0.0)
+    centre = BAR.mean(axis=0)
+    up = np.array([0.0, 0.0, 1.0])  # the bar's long axis
+
+    def sent_goal(assist: PullAssist, point: np.ndarray) -> np.ndarray | None:
+        assist.reset(assist_perception)
+        s = _ee_at(assist, point)
+        for _ in range(cfg.finish_still_steps + 1):
+            out = assist(_command(assist, s, np.zeros(3), close=False), s)
+        return None if assist.finished_steps == 0 else _lead(assist, s, out) + assist.ee_world(s)
+
+    assist_perception = _perception()
+    bar = PullAssist(cfg)
+    for along, want in ((0.06, 0.06), (-0.095, -0.08), (0.0, 0.0)):
+        got = sent_goal(bar, centre + 0.1 * NORMAL + along * up)
+        assert got is not None
+        np.testing.assert_allclose(got, centre - 0.004 * NORMAL + want * up, atol=1e-9)
+    assert sent_goal(bar, centre + 0.1 * NORMAL + 0.105 * up) is None  # beyond the bar's end
+    mid = centre
+    assist_perception = ObjectPerception(
+        _box(tuple(mid - KNOB_HALF), tuple(mid + KNOB_HALF)),
+        PANEL,
+        np.array([-0.6, -0.2, 0.33]),
+        _perception().base_quat_xyzw,
+    )
+    knob = PullAssist(cfg)
+    got = sent_goal(knob, mid + 0.05 * NORMAL + 0.02 * up)
+    assert got is not None
+    np.testing.assert_allclose(got, mid - 0.004 * NORMAL, atol=1e-9)
+    assert sent_goal(knob, mid + 0.05 * NORMAL + 0.04 * up) is None  # a knob: 3 cm of its normal line
+
+
 def test_the_finisher_leaves_a_moving_a_distant_or_a_closing_student_alone() -> None:
     cfg = PullAssistConfig(finish_still_steps=5)
     centre = BAR.mean(axis=0)
@@ -738,8 +773,10 @@ def test_the_finisher_leaves_a_moving_a_distant_or_a_closing_student_alone() -> 
         s = _ee_at(assist, centre + (0.08 - 0.003 * k) * NORMAL)
         c = _command(assist, s, np.zeros(3), close=False)
         assert assist(c, s) is c
-    # Still, but beside the handle's normal line (4 cm across), or farther out than finish_near_m.
-    for point in (centre + 0.04 * NORMAL + np.array([0.0, 0.0, 0.04]), centre + 0.1 * NORMAL):
+    # Still, but 4 cm across the bar, beyond its end, or farther out than finish_near_m.
+    beside = centre + 0.04 * NORMAL + np.array([0.0, 0.04, 0.0])
+    beyond = centre + 0.04 * NORMAL + np.array([0.0, 0.0, 0.11])  # the bar is 20 cm long
+    for point in (beside, beyond, centre + 0.2 * NORMAL):
         assist.reset(_perception())
         s = _ee_at(assist, point)
         for _ in range(20):
