@@ -224,7 +224,7 @@ class PullAssistConfig:
     finish_close_m: ... and once the EE is within this of the centre along the normal (the
         feedback teacher's ``close_m``) the gripper is closed, and kept closed against the
         student's "open" for ``finish_latch_steps`` steps: the EE target on the grasp point
-        until the fingers have closed for ``settle_steps``, then ``lead_min_m`` out of the
+        for the close's first ``settle_steps`` steps (the fingers closing), then ``lead_min_m`` out of the
         closed panel (the held-pull filters then lengthen and turn it as for the student's own
         pull, and ``hold_steps`` keeps a handle that still comes out held past the latch); a
         close of the student's own ends the latch; 0: the EE is sent on, never closed.
