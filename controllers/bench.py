@@ -213,14 +213,14 @@ def episode_figures(
     """The random-command episodes' figures: mean velocity and EE errors, the step's median and
     p99 and the QP's median [ms]; ``None`` (JSON null) where no episode measured them."""
 
-    def mean(x: list[float]) -> float | None:
-        return float(np.mean(x)) if x else None
+    def mean(x: list[float] | np.ndarray) -> float | None:
+        return float(np.mean(x)) if len(x) else None
 
     ve = np.array(vel_err).reshape(-1, 3)
     return {
-        "vx_err_mps": mean(list(ve[:, 0])),
-        "vy_err_mps": mean(list(ve[:, 1])),
-        "yaw_err_radps": mean(list(ve[:, 2])),
+        "vx_err_mps": mean(ve[:, 0]),
+        "vy_err_mps": mean(ve[:, 1]),
+        "yaw_err_radps": mean(ve[:, 2]),
         "ee_err_episodes_m": mean(ee_err),
         "step_ms_median": 1e3 * float(np.median(steps)) if steps else None,
         "step_ms_p99": 1e3 * float(np.percentile(steps, 99)) if steps else None,

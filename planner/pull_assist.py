@@ -429,19 +429,19 @@ class PullAssist:
         (``finish_close_m``), the close then kept for ``finish_latch_steps``."""
         cfg = self.config
         assert self._hc is not None and self._normal is not None
-        ee = self.ee_world(state)
-        e = ee - self._hc
-        along = float(e @ self._normal)
         if cmd.gripper_close:
             self._still.clear()
             self._finishing, self._latch = False, 0
             return cmd
+        ee = self.ee_world(state)
         if self._latch > 0 and self._grasp is not None:
             self._latch -= 1
             self.finished_steps += 1
             if self._closed_steps > cfg.settle_steps:  # the fingers have closed: pull out of the panel
                 return _with_goal(cmd, state, ee + cfg.lead_min_m * self._normal, close=True)
             return _with_goal(cmd, state, self._grasp, close=True)
+        e = ee - self._hc
+        along = float(e @ self._normal)
         grasp = self._grasp_point(e, along)
         self._still.append(ee)
         if grasp is None or not -FINISH_DEPTH_M <= along <= cfg.finish_near_m:
