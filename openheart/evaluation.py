@@ -85,6 +85,11 @@ class EpisodeResult:
     err_before: list[float] = field(default_factory=list)
     err_during: list[float] = field(default_factory=list)
     err_entire: list[float] = field(default_factory=list)
+    #: steps after the first contact on which the gripper touches nothing of the part
+    err_after: list[float] = field(default_factory=list)
+    #: ArtIEst's own errors where the planner's actor sees another alpha (an alpha tracker,
+    #: :mod:`planner.alpha_track`), keyed before / during / after / entire as above; empty otherwise
+    err_own: dict[str, list[float]] = field(default_factory=dict)
     fell: bool = False
     regrasps: int = 0
     #: on a fall: "robot body>other geom" pairs in contact during the last FALL_CONTACT_WINDOW_S
@@ -148,6 +153,12 @@ class EpisodeResult:
             "fall_contacts": self.fall_contacts,
             "push_excess_max": self.push_excess_max,
             "push_excess_before_fall": self.push_excess_before_fall,
+            "artiest_err_entire_rad": float(np.mean(self.err_entire)) if self.err_entire else None,
+            **(
+                {"artiest_own_err_entire_rad": float(np.mean(self.err_own["entire"]))}
+                if self.err_own.get("entire")
+                else {}
+            ),
             "wall_s": self.wall_s,
             **extra,
         }
@@ -311,6 +322,7 @@ def run_episode(
     if see_privileged is not None:
         from planner.teacher import privileged_view
     touched = in_contact = False
+    tracked = getattr(planner, "alpha_track", None) is not None
     regrasp = RegraspCounter(max(1, round(REGRASP_GAP_S / planner.control_dt_s)))
     last_odom = state.stamp_s
     for k in range(n_steps):
@@ -324,12 +336,15 @@ def run_episode(
         est = _estimate(planner)
         if est is not None:
             rot = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
-            err = _angle(est, rot.T @ alpha_now(obj, data, jidx))
+            truth = rot.T @ alpha_now(obj, data, jidx)
+            err = _angle(est, truth)
+            phase = "during" if in_contact else "after" if touched else "before"
             res.err_entire.append(err)
-            if in_contact:
-                res.err_during.append(err)
-            elif not touched:
-                res.err_before.append(err)
+            {"before": res.err_before, "during": res.err_during, "after": res.err_after}[phase].append(err)
+            if tracked:
+                own = _angle(np.asarray(planner.last_alpha_artiest), truth)  # type: ignore[attr-defined]
+                res.err_own.setdefault("entire", []).append(own)
+                res.err_own.setdefault(phase, []).append(own)
         if low_level == "ideal":
             tr.step(cmd)
         else:
@@ -518,6 +533,23 @@ def paired_comparison(
     return out
 
 
+def _mean_of(results: list[EpisodeResult], errs: Any) -> float | None:
+    """Mean over every step of ``errs(result)`` of all ``results`` (``None``: no step)."""
+    xs = [e for r in results for e in errs(r)]
+    return float(np.mean(xs)) if xs else None
+
+
+def _own_errors(results: list[EpisodeResult]) -> dict[str, Any]:
+    """``artiest_own_err_{before,during,after,entire}_rad``: ArtIEst's own error where the
+    actor saw another alpha (nothing where it saw ArtIEst's)."""
+    if not any(r.err_own for r in results):
+        return {}
+    return {
+        f"artiest_own_err_{k}_rad": _mean_of(results, lambda r, k=k: r.err_own.get(k, []))
+        for k in ("before", "during", "after", "entire")
+    }
+
+
 def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[str, Any]:
     before = [e for r in results for e in r.err_before]
     during = [e for r in results for e in r.err_during]
@@ -532,6 +564,8 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "artiest_err_before_rad": float(np.mean(before)) if before else None,
         "artiest_err_during_rad": float(np.mean(during)) if during else None,
         "artiest_err_entire_rad": float(np.mean(entire)) if entire else None,
+        "artiest_err_after_rad": _mean_of(results, lambda r: r.err_after),
+        **_own_errors(results),
         "success_ci95": list(wilson_interval(sum(r.success for r in results), len(results))),
         "falls": int(sum(r.fell for r in results)),
         "fall_causes": fall_causes(results),

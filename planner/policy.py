@@ -16,11 +16,12 @@ import torch
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import CheckpointError
 from openheart.rotations import axis_angle_matrix, quat_to_matrix
+from planner.alpha_track import AlphaTracker
 from planner.config import TrainConfig, load_config
 from planner.features import FeatureBuilder
 from planner.hinge_anchor import HingeAnchor
 from planner.networks import ArtiestOut, PlannerModel
-from planner.observations import ObsLayout, action_to_command
+from planner.observations import PROPRIO_GROUPS, ObsLayout, action_to_command
 from planner.pull_assist import PullAssist
 
 #: What :meth:`LearnedPlanner.decide` may take in place of an alpha: a function of the ArtIEst
@@ -82,6 +83,9 @@ class LearnedPlanner:
 
     Attributes:
         last_alpha_mix, last_alpha_ext, last_alpha_prop: (3,) latest ArtIEst estimates (base frame).
+            With an :attr:`alpha_track`, ``last_alpha_mix`` is the alpha the actor saw (the
+            tracker's), and ``last_alpha_artiest`` ArtIEst's own ``alpha_mix``.
+        last_alpha_artiest: (3,) ArtIEst's own ``alpha_mix`` of the latest step.
         last_gamma: latest belief-gate output.
     """
 
@@ -109,6 +113,7 @@ class LearnedPlanner:
         self.features = FeatureBuilder(cfg.env.safe)
         self._seq = 0
         self.last_alpha_mix = np.zeros(3)
+        self.last_alpha_artiest = np.zeros(3)
         self.last_alpha_ext = np.zeros(3)
         self.last_alpha_prop = np.zeros(3)
         self.last_gamma = 0.0
@@ -119,6 +124,10 @@ class LearnedPlanner:
         #: ``None`` (here, the actor alone): the actor's command as it is. The planner the CLIs
         #: and :func:`openheart.planners.make_planner` build carries one unless asked not to.
         self.pull_assist: PullAssist | None = None
+        #: ArtIEst's alpha snapped onto the perceived object's possible joints and carried round
+        #: the hinge by the EE (:mod:`planner.alpha_track`); the actor (and the pull assist) see
+        #: it in place of ``alpha_mix``. ``None``: ArtIEst's own alpha.
+        self.alpha_track: AlphaTracker | None = None
 
     @classmethod
     def from_checkpoint(
@@ -149,10 +158,34 @@ class LearnedPlanner:
             self.envelope.reset()
         if self.pull_assist is not None:
             self.pull_assist.reset(perception)
+        if self.alpha_track is not None:
+            self.alpha_track.reset(perception.handle_corners_world, perception.panel_corners_world, state.q[:2])
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.observation(state, perception)
-        return self.send(self.decide(obs), state)
+        if self.alpha_track is None:
+            return self.send(self.decide(obs), state)
+        return self.send(self.decide_tracked(obs, state), state)
+
+    def decide_tracked(self, obs: np.ndarray, state: RobotState) -> np.ndarray:
+        """As :meth:`decide`, with the actor fed :attr:`alpha_track`'s alpha for this step
+        (odometry from ``state``); call it once per step."""
+        tracker = self.alpha_track
+        if tracker is None:
+            raise RuntimeError("decide_tracked needs an alpha_track")
+        rot = quat_to_matrix(state.base_quat_xyzw)
+        pos = np.asarray(state.q[:3], dtype=float)
+
+        def tracked(art: ArtiestOut, g: dict[str, torch.Tensor]) -> torch.Tensor:
+            pro = g["raw_proprio"][0].numpy().astype(float)
+            ee, finger = pro[PROPRIO_GROUPS["ee_pos"]], float(pro[PROPRIO_GROUPS["finger"].start])
+            alpha = tracker(art.alpha_mix[0].numpy().astype(float), pos, rot, ee, finger)
+            return torch.as_tensor(alpha, dtype=torch.float32)[None]
+
+        action = self.decide(obs, alpha=tracked)
+        self.last_alpha_artiest = self.last_alpha_mix
+        self.last_alpha_mix = self.last_actor_in[self.model.alpha_in_actor].astype(float)
+        return action
 
     def observation(self, state: RobotState, perception: ObjectPerception) -> np.ndarray:
         """This step's flat observation, with the frozen channels held at their training mean."""
@@ -178,6 +211,7 @@ class LearnedPlanner:
             )
         self.last_actor_in = actor_in[0].numpy()
         self.last_alpha_mix = art.alpha_mix[0].numpy().astype(float)
+        self.last_alpha_artiest = self.last_alpha_mix
         self.last_alpha_ext = art.alpha_ext[0].numpy().astype(float)
         self.last_alpha_prop = art.alpha_prop[0].numpy().astype(float)
         self.last_gamma = float(art.gamma[0, 0])
@@ -218,16 +252,13 @@ class HingeAnchoredPlanner(LearnedPlanner):
     """The learned planner whose actor sees :class:`planner.hinge_anchor.HingeAnchor`'s alpha
     in place of ``alpha_mix``: ArtIEst's estimate carried round the hinge by the EE while the
     grasp holds and the part opens. It reads only what the planner observes (deployable), and
-    reports that alpha as ``last_alpha_mix``, so the eval's ``artiest_err_*`` measure it.
-
-    Attributes:
-        last_alpha_artiest: (3,) ArtIEst's own ``alpha_mix`` of the latest step.
+    reports that alpha as ``last_alpha_mix``, so the eval's ``artiest_err_*`` measure it
+    (``last_alpha_artiest`` keeps ArtIEst's own).
     """
 
     def __init__(self, *args: Any, **kwargs: Any) -> None:
         super().__init__(*args, **kwargs)
         self.anchor = HingeAnchor(1)
-        self.last_alpha_artiest = np.zeros(3)
 
     def configure_anchor(self, mode: str = "point", settle_steps: int = 0) -> None:
         """Use a :class:`~planner.hinge_anchor.HingeAnchor` of this ``mode`` and grasp test

@@ -88,6 +88,16 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the learned planner carries ArtIEst's alpha round the hinge while its grasp holds and the part "
         "opens (planner.hinge_anchor; deployable); artiest_err_* measure that alpha",
     )
+    p.add_argument(
+        "--alpha-track",
+        nargs="*",
+        default=None,
+        metavar="FIELD=VALUE",
+        help="the learned planner snaps ArtIEst's alpha onto the perceived object's five possible joints and "
+        "carries it round the hinge by the EE (planner.alpha_track; deployable; the actor and the pull assist "
+        "see it); artiest_err_* measure that alpha, artiest_own_err_* ArtIEst's own; optional "
+        "AlphaTrackConfig overrides, e.g. radial_tol_m=0.03",
+    )
     from planner.anchor_options import add_anchor_arguments
     from planner.assist_options import add_pull_assist_arguments
 
@@ -156,10 +166,11 @@ def _eval(args: argparse.Namespace) -> int:
             or args.hinge_anchor
             or args.pull_assist is not None
             or args.no_pull_assist
+            or args.alpha_track is not None
         ):
             raise SystemExit(
-                "--checkpoint, --stochastic, --oracle-alpha, --hinge-anchor and --pull-assist apply to "
-                "--planner learned only"
+                "--checkpoint, --stochastic, --oracle-alpha, --hinge-anchor, --pull-assist and --alpha-track "
+                "apply to --planner learned only"
             )
         from openheart.errors import ConfigError
         from planner.scripted import ScriptedPlanner
@@ -192,8 +203,11 @@ def _eval(args: argparse.Namespace) -> int:
         envelope = not args.no_envelope and args.trunk_limits != "loose"
         if args.oracle_alpha_error_deg and not args.oracle_alpha:
             raise SystemExit("--oracle-alpha-error-deg needs --oracle-alpha")
-        if args.hinge_anchor and args.oracle_alpha:
-            raise SystemExit("--hinge-anchor and --oracle-alpha each replace the actor's alpha; choose one")
+        if sum((args.hinge_anchor, args.oracle_alpha, args.alpha_track is not None)) > 1:
+            raise SystemExit(
+                "--hinge-anchor, --oracle-alpha and --alpha-track each replace the actor's alpha; choose one"
+            )
+        track = _alpha_track_config(args.alpha_track)
         anchor = (args.hinge_anchor_mode, args.hinge_anchor_settle_steps)
         if anchor != ("point", 0) and not args.hinge_anchor:
             raise SystemExit("--hinge-anchor-mode and --hinge-anchor-settle-steps need --hinge-anchor")
@@ -212,6 +226,7 @@ def _eval(args: argparse.Namespace) -> int:
             math.radians(args.oracle_alpha_error_deg),
             assist,
             anchor if args.hinge_anchor else None,
+            track,
         )
         out = evaluate(cfg, make, progress=not args.json, workers=args.workers)
         out["planner"] = "learned"
@@ -221,6 +236,7 @@ def _eval(args: argparse.Namespace) -> int:
         from dataclasses import asdict
 
         out["pull_assist"] = False if assist is None else asdict(assist)
+        out["alpha_track"] = False if track is None else asdict(track)
         if args.oracle_alpha:
             out["oracle_alpha"] = True
             out["oracle_alpha_error_deg"] = args.oracle_alpha_error_deg
@@ -239,14 +255,38 @@ def _eval(args: argparse.Namespace) -> int:
     return 0
 
 
+def _alpha_track_config(overrides: list[str] | None) -> Any:
+    """The :class:`planner.alpha_track.AlphaTrackConfig` that ``--alpha-track`` asks for
+    (``None``: not given)."""
+    if overrides is None:
+        return None
+    from openheart.errors import ConfigError
+    from openheart.overrides import apply_overrides
+    from planner.alpha_track import AlphaTrackConfig
+
+    try:
+        return apply_overrides(AlphaTrackConfig(), overrides, "alpha track")
+    except ConfigError as e:
+        raise SystemExit(str(e)) from e
+
+
 def _configured_planner(
-    load: Callable[[], Any], error_rad: float, assist: Any = None, anchor: tuple[str, int] | None = None
+    load: Callable[[], Any],
+    error_rad: float,
+    assist: Any = None,
+    anchor: tuple[str, int] | None = None,
+    track: Any = None,
 ) -> Any:
     """``load()``'s planner with ``alpha_error_rad`` set where it is an oracle, a
-    :class:`planner.pull_assist.PullAssist` of config ``assist`` where one is given, and its hinge
-    anchor set to ``anchor`` (mode, settle steps) where one is given (module level, so the
-    eval's worker processes can unpickle it)."""
+    :class:`planner.pull_assist.PullAssist` of config ``assist`` where one is given, its hinge
+    anchor set to ``anchor`` (mode, settle steps) where one is given, and a
+    :class:`planner.alpha_track.AlphaTracker` of config ``track`` where one is given (module
+    level, so the eval's worker processes can unpickle it)."""
     planner = load()
+    if track is not None:
+        from planner.alpha_track import AlphaTracker
+
+        planner.alpha_track = AlphaTracker(track)
     if anchor is not None:
         planner.configure_anchor(*anchor)
     if error_rad:

@@ -1,0 +1,210 @@
+"""ArtIEst's alpha snapped onto the object's possible joints, and carried round the hinge by the EE.
+
+ArtIEst regresses ``alpha`` as a free 3-vector. The objects it is asked about have only five
+possible joints (SPEC "Articulation information"): a hinge along one of the panel's four edges
+(a side door hinged left or right, a flap hinged at the top or the bottom), or a slide, whose
+alpha is the downward unit vector. The panel's cuboid, which the planner perceives once per
+episode, fixes each hinge's line, so each of the five gives one alpha for the closed part.
+:class:`AlphaTracker` does two things with them, from what the planner observes only (the
+perceived cuboids, odometry, the EE position and the finger gap of the proprioception):
+
+* **snap**: of the five closed-part alphas, it takes the one nearest to ArtIEst's ``alpha_mix``
+  of this step (as vectors: a slide's alpha is a unit vector, a hinge's as long as its radius). Where ArtIEst names the right joint but points a little off (on
+  training objects it can read a closed part 0.5 rad off, docs/planner.md "Stage 39"), the
+  snapped alpha is that joint's alpha exactly. Where it names the wrong joint, the snap keeps
+  it wrong.
+* **carry**: a hinged part turns as it opens, and its alpha with it. ArtIEst does not follow
+  that (docs/planner.md "Stage 26"). For each hinge, the tracker keeps the angle the part is
+  open by: while the EE lies on the circle that hinge's handle sweeps (within
+  :attr:`AlphaTrackConfig.radial_tol_m` of its radius, and within
+  :attr:`AlphaTrackConfig.axial_tol_m` of the handle along the hinge axis), the part is taken to
+  be where the EE is, if the fingers are not wide open (they hold, close or let go of the
+  handle); with the fingers wide open the EE can only push the part shut, so the angle only
+  falls to the EE's. Elsewhere the angle stays as it was. The angle is measured about the hinge
+  axis, so the fingers sliding along the handle (along the axis, or along the radius) do not
+  move it.
+
+The hinge lines are put on the panel's back face (the side away from the robot) at its edges.
+Every object of the catalogue has its hinge there: for all 75 training and test objects the
+nearest of the five alphas is the object's own, to 1e-7 rad. The object generator
+(``assets.generate``, the geometry bank) puts it on the front face instead, one panel
+thickness nearer the robot, which turns the alpha by at most 0.09 rad.
+
+It is an option of the learned planner (``openheart eval --alpha-track``), not part of the
+paper's ArtIEst.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from openheart.errors import ConfigError
+
+#: The five joints, in the order of :attr:`JointHypotheses.alphas`: a hinge on the panel's left
+#: or right edge (as the robot faces the panel), on its top or bottom edge, and a slide.
+JOINTS = ("hinge_left", "hinge_right", "hinge_top", "hinge_bottom", "slide")
+#: How :class:`AlphaTracker`'s snap measures nearness (:attr:`AlphaTrackConfig.nearest`).
+NEAREST = ("vector", "direction")
+#: A slide's alpha: the downward unit vector (SPEC "Articulation information").
+SLIDE_ALPHA = np.array([0.0, 0.0, -1.0])
+
+
+@dataclass(frozen=True)
+class AlphaTrackConfig:
+    """Settings of :class:`AlphaTracker`."""
+
+    #: The EE lies on a hinge's circle when its distance from the hinge axis is within this of the
+    #: handle centre's [m].
+    radial_tol_m: float = 0.05
+    #: ... and it lies within this of the handle centre along the hinge axis [m].
+    axial_tol_m: float = 0.15
+    #: Fingers at least this far apart [m] are wide open: the EE can push the part shut, not pull
+    #: it open. (Open, they stand 0.089 m apart; closed on nothing, 0.016 m.)
+    open_finger_m: float = 0.07
+    #: How the snap finds the joint nearest ArtIEst's alpha: ``"vector"``, the least distance
+    #: between the vectors (ArtIEst is fitted by MSE on the vector, and its length, a hinge's
+    #: radius or a slide's 1, tells a drawer from a flap hinged at the bottom, whose alphas both
+    #: point down); ``"direction"``, the least angle.
+    nearest: str = "vector"
+
+    def __post_init__(self) -> None:
+        if self.nearest not in NEAREST:
+            raise ConfigError(f"alpha track nearest {self.nearest!r}: one of {', '.join(NEAREST)}")
+        for name in ("radial_tol_m", "axial_tol_m", "open_finger_m"):
+            value = getattr(self, name)
+            if not np.isfinite(value) or value <= 0.0:
+                raise ConfigError(f"alpha track {name} {value}: must be a positive number")
+
+
+def _cuboid_axes(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(axes (3, 3) columns longest side first, half extents (3,), centre (3,)) of 8 corners."""
+    from planner.articulated import cuboid_axes
+
+    return cuboid_axes(np.asarray(corners, dtype=float))
+
+
+def _signed_angle(axis: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
+    """Angle [rad] from ``a`` to ``b`` about ``axis`` (both normal to it)."""
+    return float(np.arctan2(np.cross(a, b) @ axis, a @ b))
+
+
+def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
+    """(3, 3) rotation by ``angle`` about the unit ``axis`` (Rodrigues)."""
+    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
+    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
+
+
+@dataclass(frozen=True)
+class JointHypotheses:
+    """The five joints a perceived object can have, in the world frame, for the closed part.
+
+    Attributes:
+        alphas: (5, 3) each joint's alpha at the handle centre (:data:`JOINTS` order).
+        axes: (4, 3) the hinges' unit axes, oriented so that a positive turn opens the part.
+        hinge_points: (4, 3) a point on each hinge's line.
+        handle_centre: (3,) the closed handle's centre.
+        normal: (3,) the panel's unit normal, toward the robot.
+    """
+
+    alphas: np.ndarray
+    axes: np.ndarray
+    hinge_points: np.ndarray
+    handle_centre: np.ndarray
+    normal: np.ndarray
+
+    @classmethod
+    def of(cls, handle_corners: np.ndarray, panel_corners: np.ndarray, robot_xy: np.ndarray) -> JointHypotheses:
+        """From the perceived cuboids (8, 3) and where the robot stands (its side of the panel).
+
+        Raises:
+            ValueError: a cuboid with non-finite corners, or a panel with no vertical side.
+        """
+        handle = np.asarray(handle_corners, dtype=float)
+        panel = np.asarray(panel_corners, dtype=float)
+        if handle.shape != (8, 3) or panel.shape != (8, 3):
+            raise ValueError(f"cuboids of 8 corners expected, got {handle.shape} and {panel.shape}")
+        if not (np.isfinite(handle).all() and np.isfinite(panel).all()):
+            raise ValueError("a perceived cuboid has non-finite corners")
+        axes, half, centre = _cuboid_axes(panel)
+        normal = axes[:, 2].copy()
+        to_robot = np.array([robot_xy[0] - centre[0], robot_xy[1] - centre[1], 0.0])
+        if normal @ to_robot < 0.0:
+            normal = -normal
+        # The panel's in-plane sides: the one nearer the vertical is its height.
+        iv = 0 if abs(axes[2, 0]) > abs(axes[2, 1]) else 1
+        up, half_up = axes[:, iv].copy(), half[iv]
+        if up[2] < 0.0:
+            up = -up
+        if abs(up[2]) < 0.5:
+            raise ValueError("the perceived panel has no side within 60 deg of the vertical")
+        left = np.cross(up, -normal)  # the robot's left as it faces the panel
+        half_left = half[1 - iv]
+        face = centre - normal * half[2]
+        handle_centre = handle.mean(axis=0)
+        points = np.array([face + left * half_left, face - left * half_left, face + up * half_up, face - up * half_up])
+        lines = np.array([up, up, left, left])
+        alphas, axes_out = [], []
+        for p, u in zip(points, lines, strict=True):
+            d = p - handle_centre
+            alpha = d - u * (d @ u)
+            # Oriented so that a positive turn carries the handle toward the robot.
+            axes_out.append(u if np.cross(u, -alpha) @ normal > 0.0 else -u)
+            alphas.append(alpha)
+        alphas.append(SLIDE_ALPHA)
+        return cls(np.array(alphas), np.array(axes_out), points, handle_centre, normal)
+
+
+class AlphaTracker:
+    """:mod:`planner.alpha_track`'s estimate for one robot; :meth:`reset` at each episode start.
+
+    Attributes:
+        joint: index in :data:`JOINTS` of the joint the latest step took.
+        angles: (4,) how far each hinge's part is taken to be open [rad].
+    """
+
+    def __init__(self, config: AlphaTrackConfig | None = None) -> None:
+        self.config = config or AlphaTrackConfig()
+        self.hyp: JointHypotheses | None = None
+        self.joint = len(JOINTS) - 1
+        self.angles = np.zeros(4)
+
+    def reset(self, handle_corners: np.ndarray, panel_corners: np.ndarray, robot_xy: np.ndarray) -> None:
+        """A new episode: the perceived cuboids, and the robot's position (world frame)."""
+        self.hyp = JointHypotheses.of(handle_corners, panel_corners, robot_xy)
+        self.joint = len(JOINTS) - 1
+        self.angles = np.zeros(4)
+
+    def __call__(
+        self, alpha_b: np.ndarray, base_pos: np.ndarray, base_rot: np.ndarray, ee_pos_b: np.ndarray, finger_m: float
+    ) -> np.ndarray:
+        """This step's alpha (3,), base frame, from ArtIEst's ``alpha_b`` (base frame), the base's
+        odometry (position (3,), rotation (3, 3) base to world), the EE position (3,, base frame)
+        and the finger gap [m]. Call it once per planner step: the angles follow the EE."""
+        if self.hyp is None:
+            raise RuntimeError("AlphaTracker.reset must be called at the episode start")
+        h, cfg = self.hyp, self.config
+        ee = base_pos + base_rot @ np.asarray(ee_pos_b, dtype=float)
+        holds = float(finger_m) < cfg.open_finger_m
+        for k in range(4):
+            u = h.axes[k]
+            v = ee - h.hinge_points[k]
+            along = v @ u - (h.handle_centre - h.hinge_points[k]) @ u
+            v = v - u * (v @ u)
+            radius = float(np.linalg.norm(h.alphas[k]))
+            if abs(float(np.linalg.norm(v)) - radius) >= cfg.radial_tol_m or abs(along) >= cfg.axial_tol_m:
+                continue
+            angle = max(_signed_angle(u, -h.alphas[k], v), 0.0)
+            self.angles[k] = angle if holds else min(self.angles[k], angle)
+        alphas_b = h.alphas @ base_rot  # each row R^T a
+        a = np.asarray(alpha_b, dtype=float)
+        if self.config.nearest == "vector":
+            self.joint = int(np.argmin(np.linalg.norm(alphas_b - a, axis=1)))
+        else:
+            cos = alphas_b @ a / np.maximum(np.linalg.norm(alphas_b, axis=1) * np.linalg.norm(a), 1e-9)
+            self.joint = int(np.argmax(cos))
+        if self.joint == 4:
+            return alphas_b[4]
+        alpha_w = _rotation(h.axes[self.joint], self.angles[self.joint]) @ h.alphas[self.joint]
+        return base_rot.T @ alpha_w

@@ -1,0 +1,193 @@
+"""AlphaTracker (``openheart eval --alpha-track``): ArtIEst's alpha snapped onto the perceived
+object's five possible joints and carried round the hinge by the EE."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from openheart.errors import ConfigError
+from openheart.evaluation import run_episode, summarize
+from openheart.rotations import axis_angle_matrix
+from planner.alpha_track import JOINTS, AlphaTrackConfig, AlphaTracker, JointHypotheses
+from planner.articulated import (
+    REVOLUTE,
+    Articulated,
+    JointIndex,
+    alpha_now,
+    handle_center_now,
+    list_objects,
+    procedural_objects,
+)
+from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
+
+JOINT_OF_DIRECTION = {"left": "hinge_left", "right": "hinge_right", "up": "hinge_top", "down": "hinge_bottom"}
+ROBOT_XY = np.array([-1.8, 0.3])  # in front of every catalogue object (panels face -x)
+# The base pose the tracker is told: turned 0.4 rad about z and pitched a little, 1.8 m out.
+BASE_POS = np.array([-1.8, 0.3, 0.3])
+BASE_ROT = axis_angle_matrix(np.array([0.0, 0.0, 1.0]), 0.4) @ axis_angle_matrix(np.array([0.0, 1.0, 0.0]), 0.05)
+HOLDING, WIDE_OPEN = 0.03, 0.089  # finger gaps [m]: closed on a handle, wide open
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    return float(np.arccos(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1.0, 1.0)))
+
+
+def _ee_b(p_world: np.ndarray) -> np.ndarray:
+    return BASE_ROT.T @ (p_world - BASE_POS)
+
+
+def _turned(alpha_b: np.ndarray, angle: float) -> np.ndarray:
+    """``alpha_b`` turned by ``angle`` about a fixed axis normal to it: ArtIEst a little off."""
+    axis = np.cross(alpha_b, [0.3, -0.5, 0.8])
+    return axis_angle_matrix(axis / np.linalg.norm(axis), angle) @ alpha_b
+
+
+def test_every_catalogue_object_has_its_own_alpha_among_its_five_joints() -> None:
+    for obj in list_objects("train") + list_objects("test"):
+        hyp = JointHypotheses.of(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+        angles = [_angle(a, obj.alpha_world) for a in hyp.alphas]
+        k = int(np.argmin(angles))
+        assert angles[k] < 1e-5, obj.name
+        assert JOINTS[k] == JOINT_OF_DIRECTION.get(obj.opening_direction, "slide"), obj.name
+        np.testing.assert_allclose(np.linalg.norm(hyp.normal), 1.0)
+        assert hyp.normal @ np.r_[ROBOT_XY - hyp.handle_centre[:2], 0.0] > 0.0  # toward the robot
+
+
+def _mujoco(obj: Articulated) -> tuple[mujoco.MjModel, mujoco.MjData, JointIndex]:
+    model = mujoco.MjModel.from_xml_path(str(obj.xml_path))
+    data = mujoco.MjData(model)
+    return model, data, JointIndex.of(model, obj)
+
+
+@pytest.mark.parametrize("direction", ["left", "up", "down"])
+def test_a_held_part_turned_in_mujoco_is_followed_and_left_where_it_was_let_go(direction: str) -> None:
+    """A side door, a top flap and a bottom flap of the catalogue, turned in MuJoCo with the EE on
+    the handle: the tracked alpha is the true one at each opening, though ArtIEst reads the
+    closed part 0.4 rad off; let go, the part keeps its angle; the open fingers push it shut."""
+    obj = next(o for o in list_objects("train") if o.opening_direction == direction)
+    model, data, idx = _mujoco(obj)
+    tracker = AlphaTracker()
+    tracker.reset(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+    artiest = _turned(BASE_ROT.T @ obj.alpha_world, 0.4)
+    lo, hi = obj.joint_range
+    sign = 1.0 if obj.q_closed <= lo + 1e-9 else -1.0
+
+    def step(fraction: float, ee_world: np.ndarray | None, finger: float) -> tuple[np.ndarray, np.ndarray]:
+        data.qpos[idx.qpos] = obj.q_closed + sign * fraction * (hi - lo)
+        mujoco.mj_kinematics(model, data)
+        ee = handle_center_now(obj, data, idx) if ee_world is None else ee_world
+        return tracker(artiest, BASE_POS, BASE_ROT, _ee_b(ee), finger), BASE_ROT.T @ alpha_now(obj, data, idx)
+
+    for fraction in (0.0, 0.2, 0.5, 0.8):
+        out, truth = step(fraction, None, HOLDING)
+        assert _angle(out, truth) < 1e-4, fraction
+        np.testing.assert_allclose(np.linalg.norm(out), np.linalg.norm(truth), atol=1e-6)
+    held = tracker.angles.copy()
+    out, truth = step(0.8, BASE_POS + np.array([0.3, 0.0, 0.4]), WIDE_OPEN)  # let go, EE back at the robot
+    assert _angle(out, truth) < 1e-4 and np.array_equal(tracker.angles, held)
+    out, _ = step(0.8, None, WIDE_OPEN)  # the open fingers back on the handle at 0.8 open: nothing pulled
+    data.qpos[idx.qpos] = obj.q_closed + sign * 0.9 * (hi - lo)
+    mujoco.mj_kinematics(model, data)
+    out, _ = step(0.8, handle_center_now(obj, data, idx), WIDE_OPEN)  # ... nor beyond it
+    assert np.array_equal(tracker.angles, held)
+    out, truth = step(0.3, None, WIDE_OPEN)  # the open fingers push the part back to 0.3 open
+    assert _angle(out, truth) < 1e-4
+
+
+def test_the_fingers_sliding_along_a_bar_do_not_move_the_angle() -> None:
+    obj = next(o for o in list_objects("train") if o.opening_direction == "left")
+    model, data, idx = _mujoco(obj)
+    tracker = AlphaTracker()
+    tracker.reset(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+    data.qpos[idx.qpos] = obj.q_closed + 0.5 * (obj.joint_range[1] - obj.joint_range[0])
+    mujoco.mj_kinematics(model, data)
+    truth = BASE_ROT.T @ alpha_now(obj, data, idx)
+    hinge_axis = np.asarray(data.xaxis[idx.joint])
+    radial = -alpha_now(obj, data, idx) / np.linalg.norm(alpha_now(obj, data, idx))
+    for slide in (0.08 * hinge_axis, 0.03 * radial, -0.03 * radial):
+        ee = _ee_b(handle_center_now(obj, data, idx) + slide)
+        out = tracker(BASE_ROT.T @ obj.alpha_world, BASE_POS, BASE_ROT, ee, HOLDING)
+        assert _angle(out, truth) < 1e-4
+
+
+def test_a_drawer_s_alpha_is_the_downward_unit_vector_and_a_wrong_joint_stays_wrong() -> None:
+    drawer = next(o for o in list_objects("train") if o.joint_type != REVOLUTE)
+    tracker = AlphaTracker()
+    tracker.reset(drawer.handle_corners_world, drawer.panel_corners_world, ROBOT_XY)
+    ee = _ee_b(drawer.handle_corners_world.mean(0))
+    out = tracker(_turned(BASE_ROT.T @ np.array([0.0, 0.0, -1.0]), 0.3), BASE_POS, BASE_ROT, ee, HOLDING)
+    np.testing.assert_allclose(out, BASE_ROT.T @ np.array([0.0, 0.0, -1.0]), atol=1e-12)
+    assert JOINTS[tracker.joint] == "slide"
+    # A side door that ArtIEst reads as a top flap: the snap takes the top flap's alpha.
+    door = next(o for o in list_objects("train") if o.opening_direction == "right")
+    tracker.reset(door.handle_corners_world, door.panel_corners_world, ROBOT_XY)
+    out = tracker(BASE_ROT.T @ np.array([0.0, 0.0, 0.3]), BASE_POS, BASE_ROT, _ee_b(BASE_POS), WIDE_OPEN)
+    assert JOINTS[tracker.joint] == "hinge_top" and _angle(out, BASE_ROT.T @ door.alpha_world) > 1.0
+
+
+def test_bad_input_is_refused_with_a_clear_error() -> None:
+    obj = list_objects("train")[0]
+    tracker = AlphaTracker()
+    with pytest.raises(RuntimeError, match="reset"):
+        tracker(np.ones(3), BASE_POS, BASE_ROT, np.zeros(3), HOLDING)
+    bad = obj.panel_corners_world.copy()
+    bad[3, 1] = np.nan
+    with pytest.raises(ValueError, match="non-finite"):
+        tracker.reset(obj.handle_corners_world, bad, ROBOT_XY)
+    with pytest.raises(ValueError, match="8 corners"):
+        tracker.reset(obj.handle_corners_world[:4], obj.panel_corners_world, ROBOT_XY)
+    with pytest.raises(ConfigError, match="radial_tol_m"):
+        AlphaTrackConfig(radial_tol_m=0.0)
+    with pytest.raises(ConfigError, match="open_finger_m"):
+        AlphaTrackConfig(open_finger_m=float("nan"))
+    with pytest.raises(ConfigError, match="nearest"):
+        AlphaTrackConfig(nearest="euclid")
+
+
+def test_the_planner_feeds_its_actor_the_tracked_alpha_and_the_eval_reports_both(
+    tmp_path: Path, on_send: Callable[..., None]
+) -> None:
+    obj = procedural_objects("test", tmp_path)[0]
+    planner = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    planner.alpha_track = AlphaTracker()
+    seen: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+    on_send(
+        planner,
+        lambda _: seen.append(
+            (
+                planner.last_actor_in[planner.model.alpha_in_actor].copy(),
+                planner.last_alpha_mix.copy(),
+                planner.last_alpha_artiest.copy(),
+            )
+        ),
+    )
+    res = run_episode(obj, planner, "ideal", seed=0, episode_s=0.2)
+    assert len(seen) == 10
+    hyp = planner.alpha_track.hyp
+    assert hyp is not None
+    norms = np.linalg.norm(hyp.alphas, axis=1)
+    for fed, reported, own in seen:
+        np.testing.assert_allclose(fed, reported, atol=1e-6)
+        # The closed part: the actor sees one of the five joints' alphas exactly, not ArtIEst's.
+        assert np.min(np.abs(norms - np.linalg.norm(fed))) < 1e-5
+        assert not np.allclose(fed, own, atol=1e-4)
+    assert len(res.err_own["entire"]) == 10
+    out = summarize([res], "ideal", "test")
+    assert {"artiest_own_err_entire_rad", "artiest_err_after_rad"} <= out.keys()
+    assert out["artiest_own_err_entire_rad"] != out["artiest_err_entire_rad"]
+
+
+def test_the_eval_cli_refuses_two_replacements_of_the_actor_s_alpha_and_a_bad_setting() -> None:
+    from openheart.cli import main
+
+    with pytest.raises(SystemExit, match="choose one"):
+        main(["eval", "--alpha-track", "--hinge-anchor", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="radial_tol_m"):
+        main(["eval", "--alpha-track", "radial_tol_m=-1", "--objects", "1", "--episodes", "1"])
+    with pytest.raises(SystemExit, match="learned only"):
+        main(["eval", "--planner", "scripted", "--alpha-track", "--objects", "1", "--episodes", "1"])
