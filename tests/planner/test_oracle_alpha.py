@@ -66,7 +66,7 @@ def _state_and_perception(obj):  # type: ignore[no-untyped-def]
 def test_the_eval_cli_refuses_the_oracle_for_fixed_planners() -> None:
     from openheart.cli import main
 
-    with pytest.raises(SystemExit, match="--pull-assist apply to --planner learned only"):
+    with pytest.raises(SystemExit, match="--alpha-track apply to --planner learned only"):
         main(["eval", "--planner", "teacher", "--oracle-alpha", "--objects", "1", "--episodes", "1"])
     with pytest.raises(SystemExit, match="needs --oracle-alpha"):
         main(["eval", "--oracle-alpha-error-deg", "10", "--objects", "1", "--episodes", "1"])
