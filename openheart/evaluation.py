@@ -386,6 +386,22 @@ def run_episode(
     return res
 
 
+def strict_json(value: Any) -> Any:
+    """``value`` (a report: dicts, lists, numbers, strings) with every non-finite float written
+    as the string ``"inf"``, ``"-inf"`` or ``"nan"``, so that ``json.dumps(..., allow_nan=False)``
+    gives standard JSON (Python's default ``Infinity`` is not, and ``jq`` and most JSON readers
+    refuse it). A controller override such as ``ee_force_push_max_n=inf`` lands in a report."""
+    if isinstance(value, float):
+        if np.isfinite(value):
+            return value
+        return "nan" if np.isnan(value) else ("inf" if value > 0 else "-inf")
+    if isinstance(value, dict):
+        return {k: strict_json(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [strict_json(v) for v in value]
+    return value
+
+
 def fall_causes(results: list[EpisodeResult]) -> dict[str, int]:
     """Falls by what the robot touched in the second before: ``<part>><where>`` with part one of
     gripper / arm / body (trunk and legs) and where one of floor / moving (the door or drawer) /

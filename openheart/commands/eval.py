@@ -126,7 +126,7 @@ def _eval(args: argparse.Namespace) -> int:
 
     # One sample per step: intra-op threads only contend with MuJoCo (and with a second eval).
     torch.set_num_threads(1)
-    from openheart.evaluation import EvalConfig, evaluate
+    from openheart.evaluation import EvalConfig, evaluate, strict_json
     from planner.policy import (
         DEFAULT_CHECKPOINT,
         QP_BASE_VEL_LIMIT,
@@ -247,10 +247,11 @@ def _eval(args: argparse.Namespace) -> int:
         out["tracker_set"] = list(args.tracker_set)
     if args.controller_set:
         out["controller_set"] = list(args.controller_set)
-    text = json.dumps(out, indent=None if args.json else 2)
+    out = strict_json(out)
+    text = json.dumps(out, indent=None if args.json else 2, allow_nan=False)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps(out, indent=2))
+        args.out.write_text(json.dumps(out, indent=2, allow_nan=False))
     print(text)
     return 0
 
