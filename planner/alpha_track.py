@@ -9,8 +9,8 @@ episode, fixes each hinge's line, so each of the five gives one alpha for the cl
 perceived cuboids, odometry, the EE position and the finger gap of the proprioception):
 
 * **snap**: of the five closed-part alphas, it takes the one nearest to ArtIEst's ``alpha_mix``
-  of this step (as vectors: a slide's alpha is a unit vector, a hinge's as long as its radius). Where ArtIEst names the right joint but points a little off (on
-  training objects it can read a closed part 0.5 rad off, docs/planner.md "Stage 39"), the
+  of this step (as vectors: a slide's alpha is a unit vector, a hinge's as long as its radius). Where ArtIEst names the right joint but points a little off (0.115 rad
+  on average before contact on the training screen, docs/planner.md "Stage 39"), the
   snapped alpha is that joint's alpha exactly. Where it names the wrong joint, the snap keeps
   it wrong.
 * **carry**: a hinged part turns as it opens, and its alpha with it. ArtIEst does not follow
@@ -30,8 +30,11 @@ nearest of the five alphas is the object's own, to 1e-7 rad. The object generato
 (``assets.generate``, the geometry bank) puts it on the front face instead, one panel
 thickness nearer the robot, which turns the alpha by at most 0.09 rad.
 
-It is an option of the learned planner (``openheart eval --alpha-track``), not part of the
-paper's ArtIEst.
+It is an option of the learned planner (``openheart eval --alpha-track``), off by default, not
+part of the paper's ArtIEst. Its alpha is nearer the truth on the training objects (0.17 rad
+over the episode against ArtIEst's 0.27) and a little on the test ones (0.37 against 0.41), but
+the committed student, fitted on ArtIEst's own alpha, opens fewer knobs with it (test success
+0.920 -> 0.807; docs/planner.md "Stage 39").
 """
 
 from __future__ import annotations

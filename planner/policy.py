@@ -159,7 +159,9 @@ class LearnedPlanner:
         if self.pull_assist is not None:
             self.pull_assist.reset(perception)
         if self.alpha_track is not None:
-            self.alpha_track.reset(perception.handle_corners_world, perception.panel_corners_world, state.q[:2])
+            self.alpha_track.reset(
+                perception.handle_corners_world, perception.panel_corners_world, state.base_pos_world[:2]
+            )
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
         obs = self.observation(state, perception)
@@ -174,7 +176,7 @@ class LearnedPlanner:
         if tracker is None:
             raise RuntimeError("decide_tracked needs an alpha_track")
         rot = quat_to_matrix(state.base_quat_xyzw)
-        pos = np.asarray(state.q[:3], dtype=float)
+        pos = np.asarray(state.base_pos_world, dtype=float)
 
         def tracked(art: ArtiestOut, g: dict[str, torch.Tensor]) -> torch.Tensor:
             pro = g["raw_proprio"][0].numpy().astype(float)
