@@ -9,10 +9,10 @@ episode, fixes each hinge's line, so each of the five gives one alpha for the cl
 perceived cuboids, odometry, the EE position and the finger gap of the proprioception):
 
 * **snap**: of the five closed-part alphas, it takes the one nearest to ArtIEst's ``alpha_mix``
-  of this step (as vectors: a slide's alpha is a unit vector, a hinge's as long as its radius). Where ArtIEst names the right joint but points a little off (0.115 rad
-  on average before contact on the training screen, docs/planner.md "Stage 39"), the
-  snapped alpha is that joint's alpha exactly. Where it names the wrong joint, the snap keeps
-  it wrong.
+  of this step (as vectors: a slide's alpha is a unit vector, a hinge's as long as its
+  radius). Where ArtIEst names the right joint but points a little off (0.115 rad on average
+  before contact on the training screen, docs/planner.md "Stage 39"), the snapped alpha is
+  that joint's alpha exactly. Where it names the wrong joint, the snap keeps it wrong.
 * **carry**: a hinged part turns as it opens, and its alpha with it. ArtIEst does not follow
   that (docs/planner.md "Stage 26"). For each hinge, the tracker keeps the angle the part is
   open by: while the EE lies on the circle that hinge's handle sweeps (within
