@@ -21,6 +21,7 @@ one process, in less time.
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from typing import TYPE_CHECKING, Any
 
@@ -253,6 +254,28 @@ def _estimate(planner: Planner) -> np.ndarray | None:
     return None if est is None else np.asarray(est)
 
 
+@dataclass(frozen=True)
+class StepView:
+    """What :func:`run_episode` measures of one planner step, for ``on_step`` (diagnostics).
+
+    Attributes:
+        step: the planner step's index.
+        phase: ``"before"`` the first contact, ``"during"`` a contact, ``"after"`` (touched, no
+            contact now), as the ``artiest_err_*`` figures split the steps.
+        estimate_b: (3,) the planner's ``last_alpha_mix`` (base frame).
+        truth_b: (3,) the object's alpha now (base frame).
+        base_rot: (3, 3) the base's rotation, base to world.
+        open_fraction: how far the part is open now (0 closed, 1 the whole range).
+    """
+
+    step: int
+    phase: str
+    estimate_b: np.ndarray
+    truth_b: np.ndarray
+    base_rot: np.ndarray
+    open_fraction: float
+
+
 def run_episode(
     obj: Any,
     planner: Planner,
@@ -262,11 +285,13 @@ def run_episode(
     trunk_blend: float = 1.0,
     tracker_set: tuple[str, ...] = (),
     controller_set: tuple[str, ...] = (),
+    on_step: Callable[[StepView], None] | None = None,
 ) -> EpisodeResult:
     """One episode of ``planner`` on ``obj`` (a :class:`planner.articulated.Articulated`);
     ``trunk_blend``, ``tracker_set``: the idealised tracker's trunk limits and overrides
     (``low_level="ideal"`` only), ``controller_set``: the whole-body QP's overrides
-    (``low_level="qp"`` only; see :class:`EvalConfig`)."""
+    (``low_level="qp"`` only; see :class:`EvalConfig`); ``on_step``: called at every planner step
+    that has an estimate, after the planner acts and before the physics steps."""
     from planner.articulated import GraspContacts, JointIndex, alpha_now, xi_norm
     from planner.env import EnvConfig, push_excess, robot_weight_n, sample_start
 
@@ -345,6 +370,9 @@ def run_episode(
                 own = _angle(np.asarray(planner.last_alpha_artiest), truth)  # type: ignore[attr-defined]
                 res.err_own.setdefault("entire", []).append(own)
                 res.err_own.setdefault(phase, []).append(own)
+            if on_step is not None:
+                xi = xi_norm(obj, float(data.qpos[jidx.qpos]))
+                on_step(StepView(k, phase, np.array(est, dtype=float), truth, rot, xi))
         if low_level == "ideal":
             tr.step(cmd)
         else:

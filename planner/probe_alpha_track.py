@@ -1,0 +1,210 @@
+"""Where is the articulation estimate wrong on the full stack, and what would a tracker mend?
+
+``python -m planner.probe_alpha_track --split test --episodes 2 --workers 2 --json``
+
+The committed planner runs as ``openheart eval`` runs it (its actor fed ArtIEst's own alpha, the
+pull assist on, the QP's base-velocity range, the same seeds: the outcomes are the eval's), and
+beside it, read out at every step without changing what the actor sees, two
+:class:`planner.alpha_track.AlphaTracker` estimates:
+
+* ``tracker``: the deployable one (``openheart eval --alpha-track``): ArtIEst's alpha snapped
+  onto the perceived object's five possible joints, carried round the hinge by the EE;
+* ``tracker_true_joint``: the same angles, on the object's own joint (an oracle for the kind
+  of joint only): what is left once the joint is named right is the angle the EE does not see.
+
+Each is measured as ``openheart eval`` measures ArtIEst (the direction error against the GT
+alpha, by phase: before the first contact, during a contact, after a touch), and the after
+phase also by how far the part is open then (closed, below a third, at least a third):
+a part the EE let go of may have sprung back shut, swung further, or stayed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from openheart.contracts import Command, ObjectPerception, RobotState
+from openheart.evaluation import StepView, episode_seed, run_episode
+from planner.alpha_track import JOINTS, AlphaTracker, JointHypotheses, _rotation
+
+PHASES = ("before", "during", "after")
+#: The estimates compared, in each row's order.
+ESTIMATES = ("artiest", "tracker", "tracker_true_joint")
+#: Bins of the after phase by the part's open fraction: [lo, hi).
+AFTER_BINS = ((0.0, 0.05), (0.05, 0.33), (0.33, np.inf))
+_JOINT_OF_DIRECTION = {"left": "hinge_left", "right": "hinge_right", "up": "hinge_top", "down": "hinge_bottom"}
+
+
+def true_joint(opening_direction: str) -> int:
+    """Index in :data:`planner.alpha_track.JOINTS` of an object's own joint."""
+    return JOINTS.index(_JOINT_OF_DIRECTION.get(opening_direction, "slide"))
+
+
+def _joint_alpha(hyp: JointHypotheses, angles: np.ndarray, joint: int) -> np.ndarray:
+    """World-frame alpha of ``joint`` with its part open by ``angles[joint]``."""
+    if joint == len(JOINTS) - 1:
+        return hyp.alphas[joint]
+    return _rotation(hyp.axes[joint], float(angles[joint])) @ hyp.alphas[joint]
+
+
+class TrackerReadout:
+    """A learned planner whose actor sees ArtIEst's own alpha, with the tracker read beside it.
+
+    ``act`` records, per step, the tracker's alpha and the tracker's on ``joint`` (world frame);
+    everything else is the wrapped planner's.
+    """
+
+    def __init__(self, planner: Any, joint: int) -> None:
+        self.planner = planner
+        self.joint = joint
+        self.tracker = AlphaTracker()
+        self.tracked_w: list[np.ndarray] = []
+        self.true_joint_w: list[np.ndarray] = []
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self.planner, name)
+
+    def reset(self, state: RobotState, perception: ObjectPerception, seed: int) -> None:
+        self.planner.reset(state, perception, seed)
+        self.tracker.reset(perception.handle_corners_world, perception.panel_corners_world, state.base_pos_world[:2])
+        self.tracked_w, self.true_joint_w = [], []
+
+    def act(self, state: RobotState, perception: ObjectPerception) -> Command:
+        import torch
+
+        from openheart.rotations import quat_to_matrix
+        from planner.observations import PROPRIO_GROUPS
+
+        p = self.planner
+        obs = p.observation(state, perception)
+        rot = quat_to_matrix(state.base_quat_xyzw)
+        pos = np.asarray(state.base_pos_world, dtype=float)
+
+        def readout(art: Any, g: dict[str, torch.Tensor]) -> torch.Tensor:
+            pro = g["raw_proprio"][0].numpy().astype(float)
+            ee, finger = pro[PROPRIO_GROUPS["ee_pos"]], float(pro[PROPRIO_GROUPS["finger"].start])
+            alpha_b = self.tracker(art.alpha_mix[0].numpy().astype(float), pos, rot, ee, finger)
+            self.tracked_w.append(rot @ alpha_b)
+            assert self.tracker.hyp is not None
+            self.true_joint_w.append(_joint_alpha(self.tracker.hyp, self.tracker.angles, self.joint))
+            return art.alpha_mix
+
+        return p.send(p.decide(obs, alpha=readout), state)
+
+
+def _angle(a: np.ndarray, b: np.ndarray) -> float:
+    c = float(a @ b) / max(float(np.linalg.norm(a) * np.linalg.norm(b)), 1e-12)
+    return float(np.arccos(np.clip(c, -1.0, 1.0)))
+
+
+@dataclass(frozen=True)
+class Row:
+    """One planner step: its phase, the part's open fraction, and each estimate's error [rad]."""
+
+    phase: str
+    open_fraction: float
+    errors: tuple[float, float, float]
+
+
+def probe_episode(split: str, index: int, episode: int, seed: int = 0) -> tuple[str, int, bool, list[Row]]:
+    """(object name, episode, success, the rows of every step) of one eval episode."""
+    import torch
+
+    from planner.articulated import list_objects
+    from planner.policy import DEFAULT_CHECKPOINT, QP_BASE_VEL_LIMIT, LearnedPlanner
+    from planner.pull_assist import PullAssist
+
+    torch.set_num_threads(1)
+    obj = list_objects(split)[index]
+    learned = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT, base_vel_limit=QP_BASE_VEL_LIMIT)
+    learned.pull_assist = PullAssist()
+    planner = TrackerReadout(learned, true_joint(obj.opening_direction))
+    views: list[StepView] = []
+    res = run_episode(obj, planner, "qp", episode_seed(seed, index, episode), on_step=views.append)  # type: ignore[arg-type]
+    if len(views) != len(planner.tracked_w):
+        raise RuntimeError(f"{obj.name}: {len(views)} steps measured, {len(planner.tracked_w)} read out")
+    rows = []
+    for v, trk, tj in zip(views, planner.tracked_w, planner.true_joint_w, strict=True):
+        truth = v.base_rot @ v.truth_b
+        est = v.base_rot @ v.estimate_b
+        rows.append(Row(v.phase, v.open_fraction, (_angle(est, truth), _angle(trk, truth), _angle(tj, truth))))
+    return obj.name, episode, res.success, rows
+
+
+def _means(rows: list[Row]) -> dict[str, float | None]:
+    if not rows:
+        return dict.fromkeys(ESTIMATES)
+    e = np.array([r.errors for r in rows])
+    return {name: float(e[:, i].mean()) for i, name in enumerate(ESTIMATES)}
+
+
+def summarize(rows: list[Row]) -> dict[str, Any]:
+    """Share of the steps and mean error of each estimate, per phase, over the episode, and in
+    the after phase per open-fraction bin."""
+    out: dict[str, Any] = {"steps": len(rows), "entire": _means(rows)}
+    for phase in PHASES:
+        sel = [r for r in rows if r.phase == phase]
+        out[phase] = {"share": len(sel) / max(len(rows), 1), **_means(sel)}
+    after = [r for r in rows if r.phase == "after"]
+    out["after_by_open_fraction"] = {
+        f"[{lo:g}, {hi:g})": {
+            "share_of_after": sum(lo <= r.open_fraction < hi for r in after) / max(len(after), 1),
+            **_means([r for r in after if lo <= r.open_fraction < hi]),
+        }
+        for lo, hi in AFTER_BINS
+    }
+    return out
+
+
+def _job(job: tuple[str, int, int]) -> tuple[str, int, bool, list[Row]]:
+    return probe_episode(*job)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m planner.probe_alpha_track", description=__doc__.split("\n")[0])
+    ap.add_argument("--split", choices=("train", "test"), default="test")
+    ap.add_argument("--episodes", type=int, default=2, help="episodes per object (the eval's first ones)")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--json", action="store_true", help="one line of JSON, no progress bar")
+    ap.add_argument("--out", type=Path, default=None, help="also write the summary here")
+    a = ap.parse_args(argv)
+    if a.episodes < 1 or a.workers < 1:
+        raise SystemExit("--episodes and --workers must be at least 1")
+    from multiprocessing import get_context
+
+    from tqdm import tqdm
+
+    from planner.articulated import list_objects
+
+    jobs = [(a.split, i, e) for i in range(len(list_objects(a.split))) for e in range(a.episodes)]
+    t0 = time.time()
+    results = []
+    with get_context("spawn").Pool(a.workers) as pool:
+        for r in tqdm(pool.imap_unordered(_job, jobs), total=len(jobs), disable=a.json, unit="episode"):
+            results.append(r)
+    results.sort(key=lambda r: (r[0], r[1]))
+    rows = [row for r in results for row in r[3]]
+    out = {
+        "split": a.split,
+        "episodes": len(results),
+        "success_rate": sum(r[2] for r in results) / len(results),
+        **summarize(rows),
+        "per_episode": [{"object": n, "episode": e, "success": s, **_means(rs)} for n, e, s, rs in results],
+        "wall_s": time.time() - t0,
+    }
+    text = json.dumps(out, indent=None if a.json else 2)
+    if a.out is not None:
+        a.out.parent.mkdir(parents=True, exist_ok=True)
+        a.out.write_text(json.dumps(out, indent=2))
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
