@@ -71,6 +71,7 @@ from controllers.ideal import IdealConfig
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.overrides import apply_overrides
+from planner.alpha_track import AlphaTrackConfig, AlphaTracker
 from planner.anchor_options import add_anchor_arguments
 from planner.config import save_config
 from planner.hinge_anchor import HingeAnchor
@@ -160,7 +161,10 @@ class DaggerPlanner:
         self.weights.append(
             self.grasp_weight if mode in ("reach", "close") else self.pull_weight if mode == "pull" else 1.0
         )
-        own = self.student.decide(obs, alpha=self.student.actor_alpha(state))
+        if self.student.alpha_track is not None:
+            own = self.student.decide_tracked(obs, state)
+        else:
+            own = self.student.decide(obs, alpha=self.student.actor_alpha(state))
         self.inputs.append(self.student.last_actor_in)
         self.labels.append(label.astype(np.float32))
         self.clipped += int(clipped)
@@ -286,6 +290,8 @@ class Collection:
             (:class:`HingeAnchoredPlanner`), and its samples record that alpha.
         hinge_anchor_mode, hinge_anchor_settle_steps: that anchor's settings
             (:class:`planner.hinge_anchor.HingeAnchor`).
+        alpha_track: the student's actor sees :class:`planner.alpha_track.AlphaTracker`'s alpha
+            (default settings), and its samples record that alpha.
     """
 
     teacher: str = "scripted"
@@ -299,6 +305,7 @@ class Collection:
     hinge_anchor: bool = False
     hinge_anchor_mode: str = "point"
     hinge_anchor_settle_steps: int = 0
+    alpha_track: bool = False
 
 
 _w: dict[str, Any] = {}
@@ -312,6 +319,8 @@ def _init(checkpoint: str, beta: float, split: str, c: Collection) -> None:
         student.alpha_error_scale_rad = c.oracle_alpha_noise_rad
     if isinstance(student, HingeAnchoredPlanner):
         student.configure_anchor(c.hinge_anchor_mode, c.hinge_anchor_settle_steps)
+    if c.alpha_track:
+        student.alpha_track = AlphaTracker(AlphaTrackConfig())
     planner = DaggerPlanner(student, beta, c.teacher, c.teacher_set)
     planner.grasp_weight, planner.pull_weight = c.grasp_weight, c.pull_weight
     _w.update(planner=planner, objs=load_objects(split, c.extra), tracker_set=c.tracker_set)
@@ -525,6 +534,7 @@ _SETTING_DEFAULTS: dict[str, Any] = {
     "hinge_anchor": False,
     "hinge_anchor_mode": "point",
     "hinge_anchor_settle_steps": 0,
+    "alpha_track": False,
 }
 
 
@@ -598,6 +608,7 @@ def run(
     hinge_anchor: bool = False,
     hinge_anchor_mode: str = "point",
     hinge_anchor_settle_steps: int = 0,
+    alpha_track: bool = False,
 ) -> dict[str, Any]:
     """All rounds; writes ``out_dir/round_K/student.pt`` and ``out_dir/dagger.json``.
 
@@ -634,15 +645,22 @@ def run(
     ``hinge_anchor``: the student's actor sees ArtIEst's alpha carried round the hinge while its
     grasp holds (:class:`planner.policy.HingeAnchoredPlanner`), in its samples as well; evaluate
     such a student with ``openheart eval --hinge-anchor``; ``hinge_anchor_mode`` and
-    ``hinge_anchor_settle_steps`` set that anchor (:class:`planner.hinge_anchor.HingeAnchor`)."""
+    ``hinge_anchor_settle_steps`` set that anchor (:class:`planner.hinge_anchor.HingeAnchor`).
+
+    ``alpha_track``: the student's actor sees ArtIEst's alpha snapped onto the perceived
+    object's possible joints and carried round the hinge (:class:`planner.alpha_track.AlphaTracker`,
+    default settings), in its samples as well, so the fit learns the actor on that alpha;
+    evaluate such a student with ``openheart eval --alpha-track``."""
     if (hinge_anchor_mode != "point" or hinge_anchor_settle_steps) and not hinge_anchor:
         raise ConfigError("--hinge-anchor-mode and --hinge-anchor-settle-steps need --hinge-anchor")
     try:
         HingeAnchor(1, hinge_anchor_mode, hinge_anchor_settle_steps)
     except ValueError as e:
         raise ConfigError(str(e)) from e
-    if hinge_anchor and oracle_alpha:
-        raise ConfigError("--hinge-anchor and --oracle-alpha each replace the student's alpha; choose one")
+    if sum((hinge_anchor, oracle_alpha, alpha_track)) > 1:
+        raise ConfigError(
+            "--hinge-anchor, --oracle-alpha and --alpha-track each replace the student's alpha; choose one"
+        )
     if oracle_alpha_noise_deg < 0 or (oracle_alpha_noise_deg and not oracle_alpha):
         raise ConfigError("--oracle-alpha-noise-deg must be >= 0 and needs --oracle-alpha")
     _check_fresh_count(fresh_objects)  # before any work
@@ -679,6 +697,7 @@ def run(
         "hinge_anchor": hinge_anchor,
         "hinge_anchor_mode": hinge_anchor_mode,
         "hinge_anchor_settle_steps": hinge_anchor_settle_steps,
+        "alpha_track": alpha_track,
     }
     if history_groups is not None and not history_lags:
         raise ConfigError("--actor-history-groups needs --actor-history-lags")
@@ -715,6 +734,7 @@ def run(
         hinge_anchor=hinge_anchor,
         hinge_anchor_mode=hinge_anchor_mode,
         hinge_anchor_settle_steps=hinge_anchor_settle_steps,
+        alpha_track=alpha_track,
     )
     for k, rnd in enumerate(rounds):
         if k < len(report["rounds"]):
@@ -911,6 +931,12 @@ def main(argv: list[str] | None = None) -> None:
         "(planner.hinge_anchor; evaluate it with openheart eval --hinge-anchor)",
     )
     add_anchor_arguments(p)
+    p.add_argument(
+        "--alpha-track",
+        action="store_true",
+        help="the student's actor sees ArtIEst's alpha snapped onto the perceived object's joints and carried "
+        "round the hinge (planner.alpha_track), in its samples too; evaluate it with openheart eval --alpha-track",
+    )
     a = p.parse_args(argv)
     run(
         a.init,
@@ -943,6 +969,7 @@ def main(argv: list[str] | None = None) -> None:
         a.hinge_anchor,
         a.hinge_anchor_mode,
         a.hinge_anchor_settle_steps,
+        a.alpha_track,
     )
 
 

@@ -191,3 +191,28 @@ def test_the_eval_cli_refuses_two_replacements_of_the_actor_s_alpha_and_a_bad_se
         main(["eval", "--alpha-track", "radial_tol_m=-1", "--objects", "1", "--episodes", "1"])
     with pytest.raises(SystemExit, match="learned only"):
         main(["eval", "--planner", "scripted", "--alpha-track", "--objects", "1", "--episodes", "1"])
+
+
+def test_a_dagger_student_with_the_tracker_records_the_tracked_alpha(tmp_path: Path, on_send: Callable) -> None:
+    """``planner.imitation --alpha-track``: the student's samples hold the alpha the tracker
+    gave its actor (snapped onto one of the five joints), not ArtIEst's own."""
+    from planner.imitation import DaggerPlanner
+
+    obj = next(o for o in procedural_objects("train", tmp_path) if o.joint_type == REVOLUTE)
+    student = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT)
+    student.alpha_track = AlphaTracker(AlphaTrackConfig())
+    p = DaggerPlanner(student, beta=1.0, teacher="feedback")
+    own: list[np.ndarray] = []
+    on_send(p.student, lambda _: own.append(p.student.last_alpha_artiest.copy()))
+    run_episode(obj, p, "ideal", seed=0, episode_s=3.0)
+    x = np.stack(p.inputs)[:, p.student.model.alpha_in_actor]
+    assert len(x) == len(own) > 100
+    assert np.linalg.norm(x - np.stack(own), axis=1).mean() > 1e-3  # the actor saw the tracker's alpha
+    np.testing.assert_allclose(x[-1], p.student.last_alpha_mix, atol=1e-6)
+
+
+def test_dagger_refuses_two_alpha_replacements(tmp_path: Path) -> None:
+    from planner.imitation import Round, run
+
+    with pytest.raises(ConfigError, match="choose one"):
+        run(DEFAULT_CHECKPOINT, tmp_path, [Round("ideal", 1.0, 1)], alpha_track=True, hinge_anchor=True)
