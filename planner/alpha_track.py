@@ -34,7 +34,9 @@ It is an option of the learned planner (``openheart eval --alpha-track``), off b
 part of the paper's ArtIEst. Its alpha is nearer the truth on the training objects (0.17 rad
 over the episode against ArtIEst's 0.27) and a little on the test ones (0.37 against 0.41), but
 the committed student, fitted on ArtIEst's own alpha, opens fewer knobs with it (test success
-0.920 -> 0.807; docs/planner.md "Stage 39").
+0.920 -> 0.807; docs/planner.md "Stage 39"). A student fitted with it in the DAgger loop
+(``python -m planner.imitation --alpha-track``) opens fewer still (0.790, against 0.853 for a
+rerun of the same DAgger step without it; docs/planner.md "Stage 40").
 """
 
 from __future__ import annotations
