@@ -165,7 +165,8 @@ class EpisodeResult:
         }
 
 
-def _angle(a: np.ndarray, b: np.ndarray) -> float:
+def angle_between(a: np.ndarray, b: np.ndarray) -> float:
+    """Angle [rad] between two vectors (ArtIEst's direction error)."""
     c = float(a @ b) / max(float(np.linalg.norm(a) * np.linalg.norm(b)), 1e-9)
     return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
@@ -362,12 +363,12 @@ def run_episode(
         if est is not None:
             rot = Rotation.from_quat(state.base_quat_xyzw).as_matrix()
             truth = rot.T @ alpha_now(obj, data, jidx)
-            err = _angle(est, truth)
+            err = angle_between(est, truth)
             phase = "during" if in_contact else "after" if touched else "before"
             res.err_entire.append(err)
             {"before": res.err_before, "during": res.err_during, "after": res.err_after}[phase].append(err)
             if tracked:
-                own = _angle(np.asarray(planner.last_alpha_artiest), truth)  # type: ignore[attr-defined]
+                own = angle_between(np.asarray(planner.last_alpha_artiest), truth)  # type: ignore[attr-defined]
                 res.err_own.setdefault("entire", []).append(own)
                 res.err_own.setdefault(phase, []).append(own)
             if on_step is not None:

@@ -46,6 +46,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from openheart.errors import ConfigError
+from openheart.rotations import axis_angle_matrix
 
 #: The five joints, in the order of :attr:`JointHypotheses.alphas`: a hinge on the panel's left
 #: or right edge (as the robot faces the panel), on its top or bottom edge, and a slide.
@@ -54,6 +55,14 @@ JOINTS = ("hinge_left", "hinge_right", "hinge_top", "hinge_bottom", "slide")
 NEAREST = ("vector", "direction")
 #: A slide's alpha: the downward unit vector (SPEC "Articulation information").
 SLIDE_ALPHA = np.array([0.0, 0.0, -1.0])
+#: The hinge of each catalogue opening direction (a drawer, ``out``, slides).
+_HINGE_OF_DIRECTION = {"left": "hinge_left", "right": "hinge_right", "up": "hinge_top", "down": "hinge_bottom"}
+
+
+def joint_of_direction(opening_direction: str) -> int:
+    """Index in :data:`JOINTS` of the joint of an object that opens toward ``opening_direction``
+    (``planner.articulated.Articulated.opening_direction``)."""
+    return JOINTS.index(_HINGE_OF_DIRECTION.get(opening_direction, "slide"))
 
 
 @dataclass(frozen=True)
@@ -93,12 +102,6 @@ def _cuboid_axes(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarra
 def _signed_angle(axis: np.ndarray, a: np.ndarray, b: np.ndarray) -> float:
     """Angle [rad] from ``a`` to ``b`` about ``axis`` (both normal to it)."""
     return float(np.arctan2(np.cross(a, b) @ axis, a @ b))
-
-
-def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
-    """(3, 3) rotation by ``angle`` about the unit ``axis`` (Rodrigues)."""
-    k = np.array([[0.0, -axis[2], axis[1]], [axis[2], 0.0, -axis[0]], [-axis[1], axis[0], 0.0]])
-    return np.eye(3) + np.sin(angle) * k + (1.0 - np.cos(angle)) * (k @ k)
 
 
 @dataclass(frozen=True)
@@ -211,5 +214,13 @@ class AlphaTracker:
             self.joint = int(np.argmax(cos))
         if self.joint == 4:
             return alphas_b[4]
-        alpha_w = _rotation(h.axes[self.joint], self.angles[self.joint]) @ h.alphas[self.joint]
-        return base_rot.T @ alpha_w
+        return base_rot.T @ self.joint_alpha_w(self.joint)
+
+    def joint_alpha_w(self, joint: int) -> np.ndarray:
+        """(3,) world-frame alpha of ``joint`` (index in :data:`JOINTS`) with its part open by
+        the angle the tracker keeps for it (a slide's does not turn)."""
+        if self.hyp is None:
+            raise RuntimeError("AlphaTracker.reset must be called at the episode start")
+        if joint == len(JOINTS) - 1:
+            return self.hyp.alphas[joint]
+        return axis_angle_matrix(self.hyp.axes[joint], float(self.angles[joint])) @ self.hyp.alphas[joint]

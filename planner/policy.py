@@ -172,19 +172,10 @@ class LearnedPlanner:
     def decide_tracked(self, obs: np.ndarray, state: RobotState) -> np.ndarray:
         """As :meth:`decide`, with the actor fed :attr:`alpha_track`'s alpha for this step
         (odometry from ``state``); call it once per step."""
-        tracker = self.alpha_track
-        if tracker is None:
+        if self.alpha_track is None:
             raise RuntimeError("decide_tracked needs an alpha_track")
-        rot = quat_to_matrix(state.base_quat_xyzw)
-        pos = np.asarray(state.base_pos_world, dtype=float)
-
-        def tracked(art: ArtiestOut, g: dict[str, torch.Tensor]) -> torch.Tensor:
-            pro = g["raw_proprio"][0].numpy().astype(float)
-            ee, finger = pro[PROPRIO_GROUPS["ee_pos"]], float(pro[PROPRIO_GROUPS["finger"].start])
-            alpha = tracker(art.alpha_mix[0].numpy().astype(float), pos, rot, ee, finger)
-            return torch.as_tensor(alpha, dtype=torch.float32)[None]
-
-        action = self.decide(obs, alpha=tracked)
+        tracked = tracked_alpha(self.alpha_track, state)
+        action = self.decide(obs, alpha=lambda art, g: torch.as_tensor(tracked(art, g), dtype=torch.float32)[None])
         self.last_alpha_artiest = self.last_alpha_mix
         self.last_alpha_mix = self.last_actor_in[self.model.alpha_in_actor].astype(float)
         return action
@@ -248,6 +239,24 @@ class LearnedPlanner:
         if self.pull_assist is not None:
             cmd = self.pull_assist(cmd, state, self.last_actor_in[self.model.alpha_in_actor])
         return cmd
+
+
+def tracked_alpha(
+    tracker: AlphaTracker, state: RobotState
+) -> Callable[[ArtiestOut, dict[str, torch.Tensor]], np.ndarray]:
+    """This step's alpha of ``tracker`` (3,), base frame, as a function of the step's ArtIEst
+    outputs and observation groups (batch 1), with odometry from ``state``: ArtIEst's
+    ``alpha_mix``, the EE position and the finger gap of the proprioception go in. Call the
+    function once per step (the tracker follows the EE)."""
+    rot = quat_to_matrix(state.base_quat_xyzw)
+    pos = np.asarray(state.base_pos_world, dtype=float)
+
+    def alpha(art: ArtiestOut, g: dict[str, torch.Tensor]) -> np.ndarray:
+        pro = g["raw_proprio"][0].numpy().astype(float)
+        ee, finger = pro[PROPRIO_GROUPS["ee_pos"]], float(pro[PROPRIO_GROUPS["finger"].start])
+        return tracker(art.alpha_mix[0].numpy().astype(float), pos, rot, ee, finger)
+
+    return alpha
 
 
 class HingeAnchoredPlanner(LearnedPlanner):

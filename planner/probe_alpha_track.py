@@ -30,27 +30,14 @@ from typing import Any
 import numpy as np
 
 from openheart.contracts import Command, ObjectPerception, RobotState
-from openheart.evaluation import StepView, episode_seed, run_episode
-from planner.alpha_track import JOINTS, AlphaTracker, JointHypotheses, _rotation
+from openheart.evaluation import StepView, angle_between, episode_seed, run_episode
+from planner.alpha_track import AlphaTracker, joint_of_direction
 
 PHASES = ("before", "during", "after")
 #: The estimates compared, in each row's order.
 ESTIMATES = ("artiest", "tracker", "tracker_true_joint")
 #: Bins of the after phase by the part's open fraction: [lo, hi).
 AFTER_BINS = ((0.0, 0.05), (0.05, 0.33), (0.33, np.inf))
-_JOINT_OF_DIRECTION = {"left": "hinge_left", "right": "hinge_right", "up": "hinge_top", "down": "hinge_bottom"}
-
-
-def true_joint(opening_direction: str) -> int:
-    """Index in :data:`planner.alpha_track.JOINTS` of an object's own joint."""
-    return JOINTS.index(_JOINT_OF_DIRECTION.get(opening_direction, "slide"))
-
-
-def _joint_alpha(hyp: JointHypotheses, angles: np.ndarray, joint: int) -> np.ndarray:
-    """World-frame alpha of ``joint`` with its part open by ``angles[joint]``."""
-    if joint == len(JOINTS) - 1:
-        return hyp.alphas[joint]
-    return _rotation(hyp.axes[joint], float(angles[joint])) @ hyp.alphas[joint]
 
 
 class TrackerReadout:
@@ -76,31 +63,20 @@ class TrackerReadout:
         self.tracked_w, self.true_joint_w = [], []
 
     def act(self, state: RobotState, perception: ObjectPerception) -> Command:
-        import torch
-
         from openheart.rotations import quat_to_matrix
-        from planner.observations import PROPRIO_GROUPS
+        from planner.policy import tracked_alpha
 
         p = self.planner
         obs = p.observation(state, perception)
         rot = quat_to_matrix(state.base_quat_xyzw)
-        pos = np.asarray(state.base_pos_world, dtype=float)
+        tracked = tracked_alpha(self.tracker, state)
 
-        def readout(art: Any, g: dict[str, torch.Tensor]) -> torch.Tensor:
-            pro = g["raw_proprio"][0].numpy().astype(float)
-            ee, finger = pro[PROPRIO_GROUPS["ee_pos"]], float(pro[PROPRIO_GROUPS["finger"].start])
-            alpha_b = self.tracker(art.alpha_mix[0].numpy().astype(float), pos, rot, ee, finger)
-            self.tracked_w.append(rot @ alpha_b)
-            assert self.tracker.hyp is not None
-            self.true_joint_w.append(_joint_alpha(self.tracker.hyp, self.tracker.angles, self.joint))
+        def readout(art: Any, g: dict[str, Any]) -> Any:
+            self.tracked_w.append(rot @ tracked(art, g))
+            self.true_joint_w.append(self.tracker.joint_alpha_w(self.joint))
             return art.alpha_mix
 
         return p.send(p.decide(obs, alpha=readout), state)
-
-
-def _angle(a: np.ndarray, b: np.ndarray) -> float:
-    c = float(a @ b) / max(float(np.linalg.norm(a) * np.linalg.norm(b)), 1e-12)
-    return float(np.arccos(np.clip(c, -1.0, 1.0)))
 
 
 @dataclass(frozen=True)
@@ -124,7 +100,7 @@ def probe_episode(split: str, index: int, episode: int, seed: int = 0) -> tuple[
     obj = list_objects(split)[index]
     learned = LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT, base_vel_limit=QP_BASE_VEL_LIMIT)
     learned.pull_assist = PullAssist()
-    planner = TrackerReadout(learned, true_joint(obj.opening_direction))
+    planner = TrackerReadout(learned, joint_of_direction(obj.opening_direction))
     views: list[StepView] = []
     res = run_episode(obj, planner, "qp", episode_seed(seed, index, episode), on_step=views.append)  # type: ignore[arg-type]
     if len(views) != len(planner.tracked_w):
@@ -133,7 +109,8 @@ def probe_episode(split: str, index: int, episode: int, seed: int = 0) -> tuple[
     for v, trk, tj in zip(views, planner.tracked_w, planner.true_joint_w, strict=True):
         truth = v.base_rot @ v.truth_b
         est = v.base_rot @ v.estimate_b
-        rows.append(Row(v.phase, v.open_fraction, (_angle(est, truth), _angle(trk, truth), _angle(tj, truth))))
+        errors = (angle_between(est, truth), angle_between(trk, truth), angle_between(tj, truth))
+        rows.append(Row(v.phase, v.open_fraction, errors))
     return obj.name, episode, res.success, rows
 
 

@@ -11,9 +11,9 @@ import numpy as np
 import pytest
 
 from openheart.errors import ConfigError
-from openheart.evaluation import run_episode, summarize
+from openheart.evaluation import angle_between, run_episode, summarize
 from openheart.rotations import axis_angle_matrix
-from planner.alpha_track import JOINTS, AlphaTrackConfig, AlphaTracker, JointHypotheses
+from planner.alpha_track import JOINTS, AlphaTrackConfig, AlphaTracker, JointHypotheses, joint_of_direction
 from planner.articulated import (
     REVOLUTE,
     Articulated,
@@ -25,16 +25,11 @@ from planner.articulated import (
 )
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
 
-JOINT_OF_DIRECTION = {"left": "hinge_left", "right": "hinge_right", "up": "hinge_top", "down": "hinge_bottom"}
 ROBOT_XY = np.array([-1.8, 0.3])  # in front of every catalogue object (panels face -x)
 # The base pose the tracker is told: turned 0.4 rad about z and pitched a little, 1.8 m out.
 BASE_POS = np.array([-1.8, 0.3, 0.3])
 BASE_ROT = axis_angle_matrix(np.array([0.0, 0.0, 1.0]), 0.4) @ axis_angle_matrix(np.array([0.0, 1.0, 0.0]), 0.05)
 HOLDING, WIDE_OPEN = 0.03, 0.089  # finger gaps [m]: closed on a handle, wide open
-
-
-def _angle(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.arccos(np.clip(a @ b / (np.linalg.norm(a) * np.linalg.norm(b)), -1.0, 1.0)))
 
 
 def _ee_b(p_world: np.ndarray) -> np.ndarray:
@@ -50,10 +45,10 @@ def _turned(alpha_b: np.ndarray, angle: float) -> np.ndarray:
 def test_every_catalogue_object_has_its_own_alpha_among_its_five_joints() -> None:
     for obj in list_objects("train") + list_objects("test"):
         hyp = JointHypotheses.of(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
-        angles = [_angle(a, obj.alpha_world) for a in hyp.alphas]
+        angles = [angle_between(a, obj.alpha_world) for a in hyp.alphas]
         k = int(np.argmin(angles))
         assert angles[k] < 1e-5, obj.name
-        assert JOINTS[k] == JOINT_OF_DIRECTION.get(obj.opening_direction, "slide"), obj.name
+        assert k == joint_of_direction(obj.opening_direction), obj.name
         np.testing.assert_allclose(np.linalg.norm(hyp.normal), 1.0)
         assert hyp.normal @ np.r_[ROBOT_XY - hyp.handle_centre[:2], 0.0] > 0.0  # toward the robot
 
@@ -85,21 +80,21 @@ def test_a_held_part_turned_in_mujoco_is_followed_and_left_where_it_was_let_go(d
 
     for fraction in (0.0, 0.2, 0.5, 0.8):
         out, truth = step(fraction, None, HOLDING)
-        assert _angle(out, truth) < 1e-4, fraction
+        assert angle_between(out, truth) < 1e-4, fraction
         np.testing.assert_allclose(np.linalg.norm(out), np.linalg.norm(truth), atol=1e-6)
     held = tracker.angles.copy()
     out, truth = step(0.8, BASE_POS + np.array([0.3, 0.0, 0.4]), WIDE_OPEN)  # let go, EE back at the robot
-    assert _angle(out, truth) < 1e-4 and np.array_equal(tracker.angles, held)
+    assert angle_between(out, truth) < 1e-4 and np.array_equal(tracker.angles, held)
     out, _ = step(0.8, None, WIDE_OPEN)  # the open fingers back on the handle at 0.8 open: nothing pulled
     data.qpos[idx.qpos] = obj.q_closed + sign * 0.9 * (hi - lo)
     mujoco.mj_kinematics(model, data)
     out, _ = step(0.8, handle_center_now(obj, data, idx), WIDE_OPEN)  # ... nor beyond it
     assert np.array_equal(tracker.angles, held)
     out, truth = step(0.3, None, WIDE_OPEN)  # the open fingers push the part back to 0.3 open
-    assert _angle(out, truth) < 1e-4
+    assert angle_between(out, truth) < 1e-4
 
 
-def test_the_fingers_sliding_along_a_bar_do_not_move_the_angle() -> None:
+def test_the_fingers_sliding_along_a_bar_do_not_move_theangle_between() -> None:
     obj = next(o for o in list_objects("train") if o.opening_direction == "left")
     model, data, idx = _mujoco(obj)
     tracker = AlphaTracker()
@@ -112,7 +107,7 @@ def test_the_fingers_sliding_along_a_bar_do_not_move_the_angle() -> None:
     for slide in (0.08 * hinge_axis, 0.03 * radial, -0.03 * radial):
         ee = _ee_b(handle_center_now(obj, data, idx) + slide)
         out = tracker(BASE_ROT.T @ obj.alpha_world, BASE_POS, BASE_ROT, ee, HOLDING)
-        assert _angle(out, truth) < 1e-4
+        assert angle_between(out, truth) < 1e-4
 
 
 def test_a_drawer_s_alpha_is_the_downward_unit_vector_and_a_wrong_joint_stays_wrong() -> None:
@@ -127,7 +122,7 @@ def test_a_drawer_s_alpha_is_the_downward_unit_vector_and_a_wrong_joint_stays_wr
     door = next(o for o in list_objects("train") if o.opening_direction == "right")
     tracker.reset(door.handle_corners_world, door.panel_corners_world, ROBOT_XY)
     out = tracker(BASE_ROT.T @ np.array([0.0, 0.0, 0.3]), BASE_POS, BASE_ROT, _ee_b(BASE_POS), WIDE_OPEN)
-    assert JOINTS[tracker.joint] == "hinge_top" and _angle(out, BASE_ROT.T @ door.alpha_world) > 1.0
+    assert JOINTS[tracker.joint] == "hinge_top" and angle_between(out, BASE_ROT.T @ door.alpha_world) > 1.0
 
 
 def test_bad_input_is_refused_with_a_clear_error() -> None:

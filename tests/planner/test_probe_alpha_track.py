@@ -6,20 +6,22 @@ import numpy as np
 import pytest
 
 from openheart.evaluation import StepView, run_episode
-from planner.alpha_track import JOINTS
+from planner.alpha_track import JOINTS, joint_of_direction
 from planner.articulated import list_objects
 from planner.policy import DEFAULT_CHECKPOINT, LearnedPlanner
-from planner.probe_alpha_track import Row, TrackerReadout, main, summarize, true_joint
+from planner.probe_alpha_track import Row, TrackerReadout, main, summarize
 
 
 def test_each_opening_direction_names_its_joint() -> None:
-    assert [JOINTS[true_joint(d)] for d in ("left", "right", "up", "down", "out")] == list(JOINTS)
+    assert [JOINTS[joint_of_direction(d)] for d in ("left", "right", "up", "down", "out")] == list(JOINTS)
 
 
 def test_the_readout_leaves_the_actor_as_it_is_and_reads_every_step() -> None:
     obj = list_objects("test")[0]
     plain = run_episode(obj, LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT), "ideal", seed=3, episode_s=0.3)
-    readout = TrackerReadout(LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT), true_joint(obj.opening_direction))
+    readout = TrackerReadout(
+        LearnedPlanner.from_checkpoint(DEFAULT_CHECKPOINT), joint_of_direction(obj.opening_direction)
+    )
     views: list[StepView] = []
     res = run_episode(obj, readout, "ideal", seed=3, episode_s=0.3, on_step=views.append)  # type: ignore[arg-type]
     assert res.err_entire == plain.err_entire  # the actor saw ArtIEst's own alpha
