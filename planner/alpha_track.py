@@ -82,14 +82,27 @@ class AlphaTrackConfig:
     #: radius or a slide's 1, tells a drawer from a flap hinged at the bottom, whose alphas both
     #: point down); ``"direction"``, the least angle.
     nearest: str = "vector"
+    #: **identify**: once the EE, holding, has moved this far [m] from where the hold began, the
+    #: joint is the one whose path the held EE fits best, not the snap's (``inf``: never, the
+    #: snap only; the default). See :class:`AlphaTracker`.
+    identify_m: float = float("inf")
+    #: A hold begins where the fingers close within this [m] of the handle (closed, or where a
+    #: hinge's tracked angle puts it); it ends when they open wide.
+    hold_start_m: float = 0.1
+    #: The held EE path's samples kept for the fit (the latest ones) [steps].
+    hold_window: int = 250
 
     def __post_init__(self) -> None:
         if self.nearest not in NEAREST:
             raise ConfigError(f"alpha track nearest {self.nearest!r}: one of {', '.join(NEAREST)}")
-        for name in ("radial_tol_m", "axial_tol_m", "open_finger_m"):
+        for name in ("radial_tol_m", "axial_tol_m", "open_finger_m", "hold_start_m"):
             value = getattr(self, name)
             if not np.isfinite(value) or value <= 0.0:
                 raise ConfigError(f"alpha track {name} {value}: must be a positive number")
+        if np.isnan(self.identify_m) or self.identify_m <= 0.0:
+            raise ConfigError(f"alpha track identify_m {self.identify_m}: must be positive (inf: never)")
+        if int(self.hold_window) != self.hold_window or self.hold_window < 2:
+            raise ConfigError(f"alpha track hold_window {self.hold_window}: must be an integer >= 2")
 
 
 def _cuboid_axes(corners: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -177,12 +190,65 @@ class AlphaTracker:
         self.hyp: JointHypotheses | None = None
         self.joint = len(JOINTS) - 1
         self.angles = np.zeros(4)
+        #: the joint the held EE's path named (index in :data:`JOINTS`), None until one did
+        self.identified: int | None = None
+        self._hold: list[np.ndarray] = []
+        self._holding = False
 
     def reset(self, handle_corners: np.ndarray, panel_corners: np.ndarray, robot_xy: np.ndarray) -> None:
         """A new episode: the perceived cuboids, and the robot's position (world frame)."""
         self.hyp = JointHypotheses.of(handle_corners, panel_corners, robot_xy)
         self.joint = len(JOINTS) - 1
         self.angles = np.zeros(4)
+        self.identified = None
+        self._hold, self._holding = [], False
+
+    def path_residuals(self, path_w: np.ndarray) -> np.ndarray:
+        """(5,) RMS distance [m] of a held point's world path (n, 3) from the path each joint
+        would give it (:data:`JOINTS` order): a hinge keeps the point's distance from its axis and
+        its place along it; a slide moves it along the panel normal."""
+        if self.hyp is None:
+            raise RuntimeError("AlphaTracker.reset must be called at the episode start")
+        h = self.hyp
+        path = np.asarray(path_w, dtype=float)
+        out = np.empty(len(JOINTS))
+        for k in range(4):
+            v = path - h.hinge_points[k]
+            along = v @ h.axes[k]
+            radial = np.linalg.norm(v - np.outer(along, h.axes[k]), axis=1)
+            out[k] = np.sqrt(np.mean((radial - radial[0]) ** 2 + (along - along[0]) ** 2))
+        w = path - path[0]
+        off = w - np.outer(w @ h.normal, h.normal)
+        out[4] = np.sqrt(np.mean(np.sum(off * off, axis=1)))
+        return out
+
+    def _handle_now(self, k: int) -> np.ndarray:
+        """Where joint ``k``'s tracked angle puts the handle centre (world)."""
+        h = self.hyp
+        assert h is not None
+        if k == len(JOINTS) - 1:
+            return h.handle_centre
+        p = h.handle_centre - h.hinge_points[k]
+        return h.hinge_points[k] + axis_angle_matrix(h.axes[k], float(self.angles[k])) @ p
+
+    def _follow_hold(self, ee: np.ndarray, holds: bool) -> None:
+        """**identify**: keep the held EE's path; once it spans :attr:`AlphaTrackConfig.identify_m`,
+        name the joint whose path it fits best."""
+        cfg = self.config
+        if not holds:
+            self._holding, self._hold = False, []
+            return
+        if not self._holding:
+            near = min(float(np.linalg.norm(ee - self._handle_now(k))) for k in range(len(JOINTS)))
+            if near >= cfg.hold_start_m:
+                return
+            self._holding = True
+        self._hold.append(ee.copy())
+        if len(self._hold) > cfg.hold_window:
+            del self._hold[0]
+        path = np.array(self._hold)
+        if float(np.max(np.linalg.norm(path - path[0], axis=1))) >= cfg.identify_m:
+            self.identified = int(np.argmin(self.path_residuals(path)))
 
     def __call__(
         self, alpha_b: np.ndarray, base_pos: np.ndarray, base_rot: np.ndarray, ee_pos_b: np.ndarray, finger_m: float
@@ -205,9 +271,13 @@ class AlphaTracker:
                 continue
             angle = max(_signed_angle(u, -h.alphas[k], v), 0.0)
             self.angles[k] = angle if holds else min(self.angles[k], angle)
+        if np.isfinite(cfg.identify_m):
+            self._follow_hold(ee, holds)
         alphas_b = h.alphas @ base_rot  # each row R^T a
         a = np.asarray(alpha_b, dtype=float)
-        if self.config.nearest == "vector":
+        if self.identified is not None:
+            self.joint = self.identified
+        elif self.config.nearest == "vector":
             self.joint = int(np.argmin(np.linalg.norm(alphas_b - a, axis=1)))
         else:
             cos = alphas_b @ a / np.maximum(np.linalg.norm(alphas_b, axis=1) * np.linalg.norm(a), 1e-9)

@@ -125,6 +125,75 @@ def test_a_drawer_s_alpha_is_the_downward_unit_vector_and_a_wrong_joint_stays_wr
     assert JOINTS[tracker.joint] == "hinge_top" and angle_between(out, BASE_ROT.T @ door.alpha_world) > 1.0
 
 
+@pytest.mark.parametrize("direction", ["left", "right", "up", "down", "out"])
+def test_the_held_ee_s_path_names_the_joint_artiest_got_wrong(direction: str) -> None:
+    """``identify_m``: a catalogue part of each kind opened in MuJoCo with the EE on its handle,
+    ArtIEst reading it as another joint throughout. The snap alone keeps the wrong joint; once
+    the held EE has moved ``identify_m``, the tracker names the part's own, and its alpha is the
+    true one."""
+    obj = next(o for o in list_objects("train") if o.opening_direction == direction)
+    own = joint_of_direction(direction)
+    model, data, idx = _mujoco(obj)
+    snap, ident = AlphaTracker(), AlphaTracker(AlphaTrackConfig(identify_m=0.06))
+    for t in (snap, ident):
+        t.reset(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+    assert snap.hyp is not None
+    wrong = 4 if own != 4 else 3  # a slide for a hinged part, a bottom flap for a drawer
+    artiest = BASE_ROT.T @ snap.hyp.alphas[wrong]
+    lo, hi = obj.joint_range
+    sign = 1.0 if obj.q_closed <= lo + 1e-9 else -1.0
+    start = None
+    for fraction in np.linspace(0.0, 0.5, 51):
+        data.qpos[idx.qpos] = obj.q_closed + sign * fraction * (hi - lo)
+        mujoco.mj_kinematics(model, data)
+        ee = handle_center_now(obj, data, idx)
+        start = ee.copy() if start is None else start
+        snap(artiest, BASE_POS, BASE_ROT, _ee_b(ee), HOLDING)
+        out = ident(artiest, BASE_POS, BASE_ROT, _ee_b(ee), HOLDING)
+        if np.linalg.norm(ee - start) < 0.06 - 1e-9:
+            assert ident.identified is None and ident.joint == wrong
+    assert JOINTS[snap.joint] == JOINTS[wrong]
+    assert JOINTS[ident.joint] == JOINTS[own] == JOINTS[ident.identified]
+    assert angle_between(out, BASE_ROT.T @ alpha_now(obj, data, idx)) < 1e-4
+    # Let go, the joint stays named: the EE back at the robot, ArtIEst still reading it wrong.
+    ident(artiest, BASE_POS, BASE_ROT, _ee_b(BASE_POS + np.array([0.3, 0.0, 0.4])), WIDE_OPEN)
+    assert ident.joint == own
+
+
+def test_an_ee_moving_with_open_fingers_or_away_from_the_handle_names_no_joint() -> None:
+    obj = next(o for o in list_objects("train") if o.opening_direction == "left")
+    tracker = AlphaTracker(AlphaTrackConfig(identify_m=0.05))
+    tracker.reset(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+    handle = obj.handle_corners_world.mean(0)
+    path = [handle + np.array([-0.01 * i, 0.0, 0.0]) for i in range(20)]  # pulled straight out
+    for p in path:  # fingers wide open: a push, no hold
+        tracker(BASE_ROT.T @ obj.alpha_world, BASE_POS, BASE_ROT, _ee_b(p), WIDE_OPEN)
+    assert tracker.identified is None
+    for p in path:  # fingers closed, 0.3 m in front of the handle: closed on nothing
+        tracker(BASE_ROT.T @ obj.alpha_world, BASE_POS, BASE_ROT, _ee_b(p + np.array([-0.3, 0.0, 0.0])), HOLDING)
+    assert tracker.identified is None and JOINTS[tracker.joint] == "hinge_left"
+    for p in path:  # closed on the handle and pulled straight out: a slide's path
+        tracker(BASE_ROT.T @ obj.alpha_world, BASE_POS, BASE_ROT, _ee_b(p), HOLDING)
+    assert JOINTS[tracker.identified] == "slide"
+
+
+def test_each_joint_fits_its_own_path_exactly() -> None:
+    obj = next(o for o in list_objects("train") if o.opening_direction == "up")
+    tracker = AlphaTracker()
+    tracker.reset(obj.handle_corners_world, obj.panel_corners_world, ROBOT_XY)
+    h = tracker.hyp
+    assert h is not None
+    grasp = h.handle_centre + np.array([0.0, 0.04, 0.0])  # off the handle's centre
+    for k in range(4):
+        path = [
+            h.hinge_points[k] + axis_angle_matrix(h.axes[k], a) @ (grasp - h.hinge_points[k]) for a in (0, 0.2, 0.5)
+        ]
+        res = tracker.path_residuals(np.array(path))
+        assert res[k] < 1e-12 and np.delete(res, k).min() > 0.005, (JOINTS[k], res)
+    res = tracker.path_residuals(np.array([grasp + h.normal * d for d in (0.0, 0.1, 0.2)]))
+    assert res[4] < 1e-12 and res[:4].min() > 0.005
+
+
 def test_bad_input_is_refused_with_a_clear_error() -> None:
     obj = list_objects("train")[0]
     tracker = AlphaTracker()
@@ -142,6 +211,10 @@ def test_bad_input_is_refused_with_a_clear_error() -> None:
         AlphaTrackConfig(open_finger_m=float("nan"))
     with pytest.raises(ConfigError, match="nearest"):
         AlphaTrackConfig(nearest="euclid")
+    with pytest.raises(ConfigError, match="identify_m"):
+        AlphaTrackConfig(identify_m=0.0)
+    with pytest.raises(ConfigError, match="hold_window"):
+        AlphaTrackConfig(hold_window=1)
 
 
 def test_the_planner_feeds_its_actor_the_tracked_alpha_and_the_eval_reports_both(
