@@ -89,18 +89,25 @@ class AlphaTrackConfig:
     #: A hold begins where the fingers close within this [m] of the handle (closed, or where a
     #: hinge's tracked angle puts it); it ends when they open wide.
     hold_start_m: float = 0.1
+    #: ... and a joint is named only where its path fits the held EE's within this RMS [m] (a
+    #: hand that slipped off the handle, still closed, fits none) ...
+    fit_tol_m: float = 0.015
+    #: ... and every other joint's fits it at least this many times worse.
+    fit_margin: float = 1.5
     #: The held EE path's samples kept for the fit (the latest ones) [steps].
     hold_window: int = 250
 
     def __post_init__(self) -> None:
         if self.nearest not in NEAREST:
             raise ConfigError(f"alpha track nearest {self.nearest!r}: one of {', '.join(NEAREST)}")
-        for name in ("radial_tol_m", "axial_tol_m", "open_finger_m", "hold_start_m"):
+        for name in ("radial_tol_m", "axial_tol_m", "open_finger_m", "hold_start_m", "fit_tol_m"):
             value = getattr(self, name)
             if not np.isfinite(value) or value <= 0.0:
                 raise ConfigError(f"alpha track {name} {value}: must be a positive number")
         if np.isnan(self.identify_m) or self.identify_m <= 0.0:
             raise ConfigError(f"alpha track identify_m {self.identify_m}: must be positive (inf: never)")
+        if not np.isfinite(self.fit_margin) or self.fit_margin < 1.0:
+            raise ConfigError(f"alpha track fit_margin {self.fit_margin}: must be a number >= 1")
         if int(self.hold_window) != self.hold_window or self.hold_window < 2:
             raise ConfigError(f"alpha track hold_window {self.hold_window}: must be an integer >= 2")
 
@@ -204,9 +211,11 @@ class AlphaTracker:
         self._hold, self._holding = [], False
 
     def path_residuals(self, path_w: np.ndarray) -> np.ndarray:
-        """(5,) RMS distance [m] of a held point's world path (n, 3) from the path each joint
-        would give it (:data:`JOINTS` order): a hinge keeps the point's distance from its axis and
-        its place along it; a slide moves it along the panel normal."""
+        """(5,) RMS distance [m] of a held point's world path (n, 3) from the nearest path each
+        joint could give it (:data:`JOINTS` order): a hinge keeps the point's distance from its
+        axis and its place along it (a circle about the axis); a slide moves it along the panel
+        normal (a line). Each is fitted to the whole path (the circle's radius and height, the
+        line's place), so no one sample anchors it."""
         if self.hyp is None:
             raise RuntimeError("AlphaTracker.reset must be called at the episode start")
         h = self.hyp
@@ -216,10 +225,9 @@ class AlphaTracker:
             v = path - h.hinge_points[k]
             along = v @ h.axes[k]
             radial = np.linalg.norm(v - np.outer(along, h.axes[k]), axis=1)
-            out[k] = np.sqrt(np.mean((radial - radial[0]) ** 2 + (along - along[0]) ** 2))
-        w = path - path[0]
-        off = w - np.outer(w @ h.normal, h.normal)
-        out[4] = np.sqrt(np.mean(np.sum(off * off, axis=1)))
+            out[k] = np.sqrt(np.var(radial) + np.var(along))
+        off = path - np.outer(path @ h.normal, h.normal)
+        out[4] = np.sqrt(np.sum(np.var(off, axis=0)))
         return out
 
     def _handle_now(self, k: int) -> np.ndarray:
@@ -233,7 +241,7 @@ class AlphaTracker:
 
     def _follow_hold(self, ee: np.ndarray, holds: bool) -> None:
         """**identify**: keep the held EE's path; once it spans :attr:`AlphaTrackConfig.identify_m`,
-        name the joint whose path it fits best."""
+        name the joint whose path it fits best, if that fit is close and clearly the best."""
         cfg = self.config
         if not holds:
             self._holding, self._hold = False, []
@@ -248,7 +256,10 @@ class AlphaTracker:
             del self._hold[0]
         path = np.array(self._hold)
         if float(np.max(np.linalg.norm(path - path[0], axis=1))) >= cfg.identify_m:
-            self.identified = int(np.argmin(self.path_residuals(path)))
+            res = self.path_residuals(path)
+            best, second = np.sort(res)[:2]
+            if best < cfg.fit_tol_m and second >= cfg.fit_margin * best:
+                self.identified = int(np.argmin(res))
 
     def __call__(
         self, alpha_b: np.ndarray, base_pos: np.ndarray, base_rot: np.ndarray, ee_pos_b: np.ndarray, finger_m: float
