@@ -39,6 +39,8 @@ if TYPE_CHECKING:
     from controllers.wbc import WbcConfig
 
 SUCCESS_FRACTION = 0.33
+#: A part open less than this fraction of its range counts as shut again (:class:`OpeningCounter`).
+CLOSED_FRACTION = 0.05
 EPISODE_S = 15.0
 ODOM_PERIOD_S = 0.1
 FALL_HEIGHT_M = 0.17
@@ -93,6 +95,12 @@ class EpisodeResult:
     err_own: dict[str, list[float]] = field(default_factory=dict)
     fell: bool = False
     regrasps: int = 0
+    #: the part's open fraction at the episode's end (success takes the largest over it: a part
+    #: let go of may spring back shut)
+    final_open_fraction: float = 0.0
+    #: times the part opened to SUCCESS_FRACTION from shut (below CLOSED_FRACTION): 2 or more is
+    #: a part opened, let go of, shut, and opened again
+    openings: int = 0
     #: on a fall: "robot body>other geom" pairs in contact during the last FALL_CONTACT_WINDOW_S
     fall_contacts: list[str] = field(default_factory=list)
     #: the largest filtered :func:`planner.env.push_excess` of the object's and the floor's
@@ -149,6 +157,8 @@ class EpisodeResult:
             "seed": self.seed,
             "success": self.success,
             "open_fraction": self.open_fraction,
+            "final_open_fraction": self.final_open_fraction,
+            "openings": self.openings,
             "fell": self.fell,
             "regrasps": self.regrasps,
             "fall_contacts": self.fall_contacts,
@@ -350,6 +360,7 @@ def run_episode(
     touched = in_contact = False
     tracked = getattr(planner, "alpha_track", None) is not None
     regrasp = RegraspCounter(max(1, round(REGRASP_GAP_S / planner.control_dt_s)))
+    openings = OpeningCounter()
     last_odom = state.stamp_s
     for k in range(n_steps):
         state = get_state(k)
@@ -399,7 +410,10 @@ def run_episode(
         left, right, in_contact = contact(data)
         res.regrasps = regrasp.update(left and right and cmd.gripper_close)
         touched = touched or in_contact
-        res.open_fraction = max(res.open_fraction, xi_norm(obj, float(data.qpos[jidx.qpos])))
+        xi_now = xi_norm(obj, float(data.qpos[jidx.qpos]))
+        res.open_fraction = max(res.open_fraction, xi_now)
+        res.final_open_fraction = xi_now
+        res.openings += openings.update(xi_now)
     res.success = res.open_fraction >= SUCCESS_FRACTION
     res.wall_s = time.time() - t_wall
     assist = getattr(planner, "pull_assist", None)
@@ -606,6 +620,7 @@ def summarize(results: list[EpisodeResult], low_level: str, split: str) -> dict[
         "objects": len({r.object for r in results}),
         "success_rate": float(np.mean([r.success for r in results])) if results else 0.0,
         "mean_open_fraction": float(np.mean([r.open_fraction for r in results])) if results else 0.0,
+        **open_at_end(results),
         "artiest_err_before_rad": float(np.mean(before)) if before else None,
         "artiest_err_during_rad": float(np.mean(during)) if during else None,
         "artiest_err_entire_rad": float(np.mean(entire)) if entire else None,
@@ -634,8 +649,42 @@ def _group_summary(rs: list[EpisodeResult]) -> dict[str, Any]:
         "episodes": len(rs),
         "success_rate": float(np.mean([r.success for r in rs])),
         "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
+        "open_at_end_rate": float(np.mean([r.final_open_fraction >= SUCCESS_FRACTION for r in rs])),
         "falls": int(sum(r.fell for r in rs)),
     }
+
+
+def open_at_end(results: list[EpisodeResult]) -> dict[str, Any]:
+    """Is the part still open when the episode ends? ``open_at_end_rate``: the share of the
+    episodes that end with it open at least SUCCESS_FRACTION; ``mean_final_open_fraction``;
+    ``reopened_episodes``: successes whose part shut after it opened and was opened again
+    (:attr:`EpisodeResult.openings` of 2 or more); ``mean_openings`` over the successes."""
+    wins = [r for r in results if r.success]
+    return {
+        "open_at_end_rate": (
+            float(np.mean([r.final_open_fraction >= SUCCESS_FRACTION for r in results])) if results else 0.0
+        ),
+        "mean_final_open_fraction": float(np.mean([r.final_open_fraction for r in results])) if results else 0.0,
+        "reopened_episodes": int(sum(r.openings >= 2 for r in wins)),
+        "mean_openings": float(np.mean([r.openings for r in wins])) if wins else None,
+    }
+
+
+class OpeningCounter:
+    """Counts the times a part opens to SUCCESS_FRACTION from shut: the first rise past it, and
+    each one after the part has fallen back below CLOSED_FRACTION."""
+
+    def __init__(self) -> None:
+        self.armed = True
+
+    def update(self, open_fraction: float) -> int:
+        """1 on the step whose open fraction completes an opening, else 0."""
+        if self.armed and open_fraction >= SUCCESS_FRACTION:
+            self.armed = False
+            return 1
+        if open_fraction < CLOSED_FRACTION:
+            self.armed = True
+        return 0
 
 
 def _objects(cfg: EvalConfig) -> list[tuple[int, Any]]:

@@ -33,11 +33,13 @@ def test_short_ideal_episode(tmp_path: Path) -> None:
     res = run_episode(obj, planner, "ideal", seed=0, episode_s=0.5)
     assert 0.0 <= res.open_fraction <= 1.0
     assert len(res.err_entire) == 25 and len(res.err_before) <= 25
+    assert 0.0 <= res.final_open_fraction <= res.open_fraction and res.openings == int(res.success)
     out = summarize([res], "ideal", "test")
     for k in (
         "success_rate",
         "episodes",
         "mean_open_fraction",
+        "open_at_end_rate",
         "artiest_err_before_rad",
         "artiest_err_during_rad",
         "artiest_err_entire_rad",
@@ -149,9 +151,53 @@ def test_by_direction_splits_the_episodes_by_opening_direction() -> None:
     results = [ep("left", True, 0.5), ep("left", False, 0.1, fell=True), ep("out", False, 0.0), ep("left", True, 0.9)]
     got = by_direction(results)
     assert list(got) == ["left", "out"]
-    assert got["left"] == {"episodes": 3, "success_rate": 2 / 3, "mean_open_fraction": 0.5, "falls": 1}
-    assert got["out"] == {"episodes": 1, "success_rate": 0.0, "mean_open_fraction": 0.0, "falls": 0}
+    assert got["left"] == {
+        "episodes": 3,
+        "success_rate": 2 / 3,
+        "mean_open_fraction": 0.5,
+        "open_at_end_rate": 0.0,
+        "falls": 1,
+    }
+    assert got["out"] == {
+        "episodes": 1,
+        "success_rate": 0.0,
+        "mean_open_fraction": 0.0,
+        "open_at_end_rate": 0.0,
+        "falls": 0,
+    }
     assert summarize(results, "ideal", "train")["by_direction"] == got
+
+
+def test_the_opening_counter_counts_a_part_opened_again_only_after_it_shut() -> None:
+    from openheart.evaluation import OpeningCounter
+
+    c = OpeningCounter()
+    # opens past a third, sags to 0.1 (not shut) and rises again: one opening; shuts, opens: two
+    trace = [0.0, 0.2, 0.34, 0.5, 0.1, 0.4, 0.06, 0.049, 0.2, 0.33, 0.9, 0.0]
+    assert [c.update(x) for x in trace] == [0, 0, 1, 0, 0, 0, 0, 0, 0, 1, 0, 0]
+
+
+def test_the_report_says_whether_the_part_is_still_open_at_the_end() -> None:
+    from openheart.evaluation import open_at_end
+
+    def ep(opened: float, final: float, openings: int) -> EpisodeResult:
+        return EpisodeResult(
+            object="o", success=opened >= 0.33, open_fraction=opened, final_open_fraction=final, openings=openings
+        )
+
+    results = [ep(0.9, 0.8, 1), ep(0.6, 0.0, 3), ep(0.5, 0.2, 2), ep(0.1, 0.1, 0)]
+    assert open_at_end(results) == pytest.approx(
+        {"open_at_end_rate": 0.25, "mean_final_open_fraction": 0.275, "reopened_episodes": 2, "mean_openings": 2.0}
+    )
+    out = summarize(results, "ideal", "test")
+    assert out["open_at_end_rate"] == 0.25 and out["reopened_episodes"] == 2
+    assert out["by_direction"][""]["open_at_end_rate"] == 0.25
+    assert open_at_end([]) == {
+        "open_at_end_rate": 0.0,
+        "mean_final_open_fraction": 0.0,
+        "reopened_episodes": 0,
+        "mean_openings": None,
+    }
 
 
 def test_push_summary_counts_falls_after_a_push() -> None:
@@ -286,7 +332,13 @@ def test_by_extrapolation_splits_in_range_from_extrapolating_objects() -> None:
     ood = {"a": (), "b": ("size",), "c": ("size", "handle")}
     out = by_extrapolation([res("a", True), res("a", False), res("b", True), res("c", False, fell=True)], ood)
     assert list(out) == ["in_range", "extrapolating", "size", "handle"]
-    assert out["in_range"] == {"episodes": 2, "success_rate": 0.5, "mean_open_fraction": 0.25, "falls": 0}
+    assert out["in_range"] == {
+        "episodes": 2,
+        "success_rate": 0.5,
+        "mean_open_fraction": 0.25,
+        "open_at_end_rate": 0.0,
+        "falls": 0,
+    }
     assert out["extrapolating"]["episodes"] == 2 and out["extrapolating"]["falls"] == 1
     assert out["size"]["success_rate"] == 0.5 and out["handle"]["success_rate"] == 0.0
     # An object the map does not know counts as in range (the training split, user objects).
