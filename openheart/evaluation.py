@@ -125,6 +125,8 @@ class EpisodeResult:
     pull_assist_backed: int | None = None
     #: ... steps whose EE orientation it turned a quarter turn (``PullAssistConfig.roll_snap_m``).
     pull_assist_rolled: int | None = None
+    #: ... steps whose EE orientation it turned with the part (``PullAssistConfig.wrist_follow``).
+    pull_assist_wrist_followed: int | None = None
     #: ... steps whose EE target it kept from pulling out while the fingers closed
     #: (``PullAssistConfig.close_pin_steps``).
     pull_assist_pinned: int | None = None
@@ -145,6 +147,7 @@ class EpisodeResult:
                 "pull_assist_centred": self.pull_assist_centred,
                 "pull_assist_backed": self.pull_assist_backed,
                 "pull_assist_rolled": self.pull_assist_rolled,
+                "pull_assist_wrist_followed": self.pull_assist_wrist_followed,
                 "pull_assist_pinned": self.pull_assist_pinned,
                 "pull_assist_finished": self.pull_assist_finished,
                 "pull_assist_finish_closes": self.pull_assist_finish_closes,
@@ -423,6 +426,7 @@ def run_episode(
         res.pull_assist_centred = int(assist.centred_steps)
         res.pull_assist_backed = int(assist.backed_steps)
         res.pull_assist_rolled = int(assist.rolled_steps)
+        res.pull_assist_wrist_followed = int(getattr(assist, "wrist_followed_steps", 0))
         res.pull_assist_pinned = int(assist.pinned_steps)
         res.pull_assist_finished = int(assist.finished_steps)
         res.pull_assist_finish_closes = int(assist.finish_closes)

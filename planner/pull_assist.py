@@ -85,7 +85,8 @@ from scipy.spatial.transform import Rotation
 
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
-from openheart.rotations import quat_to_matrix, rot_z, yaw_of_quat
+from openheart.rotations import axis_angle_matrix, quat_to_matrix, rot_z, yaw_of_quat
+from planner.alpha_track import AlphaTracker
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS
 from planner.scripted import handle_frame
@@ -105,6 +106,8 @@ BACK_FOLLOW_MIN_MPS = 0.01
 FINISH_DEPTH_M = 0.004
 #: ... and on a long-sided handle at least this far from its ends [m] (a U-handle's posts).
 FINISH_END_MARGIN_M = 0.02
+#: ``wrist_follow``: a part open by less than this [rad] is taken as shut (no turn).
+WRIST_FOLLOW_MIN_RAD = 1e-3
 
 
 def _goal_world(cmd: Command, state: RobotState) -> np.ndarray:
@@ -229,6 +232,13 @@ class PullAssistConfig:
         pull, and ``hold_steps`` keeps a handle that still comes out held past the latch); a
         close of the student's own ends the latch; 0: the EE is sent on, never closed.
     finish_latch_steps: see ``finish_close_m``.
+    wrist_follow: on a handle with a long side, while the gripper is commanded closed, the EE
+        orientation command is turned about the hinge by this times the angle the part is
+        open by, as :class:`planner.alpha_track.AlphaTracker` (its defaults; fed the actor's alpha
+        and the EE) takes the joint and follows the held handle round it; a slide, nothing. The
+        student does not turn its EE as a side door turns (within 5 deg while the door swings 45
+        deg open in 0.2 s), and the handle slides out of the fingers (docs/planner.md, "Stage
+        41"); 0: off.
     """
 
     lead_min_m: float = 0.05
@@ -260,6 +270,7 @@ class PullAssistConfig:
     finish_still_m: float = 0.01
     finish_close_m: float = 0.02
     finish_latch_steps: int = 75
+    wrist_follow: float = 0.0
 
     def __post_init__(self) -> None:
         if not 0.0 < self.lead_min_m <= 0.15:
@@ -305,6 +316,8 @@ class PullAssistConfig:
         for name in ("finish_near_m", "finish_across_m", "finish_still_m", "finish_close_m"):
             if not 0.0 <= getattr(self, name) <= 0.3:
                 raise ConfigError(f"pull assist {name} {getattr(self, name)}: in [0, 0.3] m")
+        if not 0.0 <= self.wrist_follow <= 1.5:
+            raise ConfigError(f"pull assist wrist_follow {self.wrist_follow}: in [0, 1.5]")
         if not 0.0 <= self.back_x_m <= 1.0:
             raise ConfigError(f"pull assist back_x_m {self.back_x_m}: in [0, 1] m")
         if self.back_gain_per_s <= 0.0 or not 0.0 < self.back_max_mps <= 1.0:
@@ -331,6 +344,8 @@ class PullAssist:
             handle the student stood still in front of, or whose close it kept
             (``finish_still_steps``).
         finish_closes: closes it sent there (``finish_close_m``).
+        wrist_followed_steps: steps of the episode whose EE orientation it turned with the part
+            (``wrist_follow``).
     """
 
     control_dt_s = 0.02
@@ -365,6 +380,9 @@ class PullAssist:
         self.pinned_steps = 0
         self.finished_steps = 0
         self.finish_closes = 0
+        self.wrist_followed_steps = 0
+        self._tracker: AlphaTracker | None = None
+        self._perception: ObjectPerception | None = None
 
     def reset(self, perception: ObjectPerception) -> None:
         has_object = bool(np.any(perception.handle_corners_world) or np.any(perception.panel_corners_world))
@@ -392,6 +410,10 @@ class PullAssist:
         self.backed_steps = 0
         self.rolled_steps = 0
         self.pinned_steps = 0
+        self.wrist_followed_steps = 0
+        # wrist_follow's tracker needs the robot's side of the panel: reset on the first step.
+        self._tracker = AlphaTracker() if self.config.wrist_follow > 0.0 and self._bar is not None else None
+        self._perception = perception
 
     def _arm(self, state: RobotState) -> tuple[np.ndarray, np.ndarray]:
         """The EE's position and rotation in the base frame, read once per state (a step's
@@ -409,11 +431,15 @@ class PullAssist:
         it closes on a knob off the knob's centre, or where the student stands still in front of
         the handle (``finish_still_steps``); ``alpha_b``: the alpha the planner's
         actor sees (base frame), for ``knob_centre_along_hinge``."""
+        if self._tracker is not None:
+            self._track(state, alpha_b)
         if self.config.finish_still_steps > 0 and self._hc is not None and self._normal is not None:
             cmd = self._finished(cmd, state)
         out = self._assist(cmd, state)
         if self.config.roll_snap_m > 0.0 and self._bar is not None:
             out = self._rolled(out, state)
+        if self._tracker is not None and out.gripper_close:
+            out = self._wrist_followed(out, state)
         if not out.gripper_close:
             self._grasp_motion = None
             return out
@@ -422,6 +448,32 @@ class PullAssist:
         if self.config.back_x_m > 0.0 or self.config.back_follow > 0.0:
             out = self._backed(out, state)
         return out
+
+    def _track(self, state: RobotState, alpha_b: np.ndarray | None) -> None:
+        """Feed ``wrist_follow``'s tracker this step's alpha, EE and finger gap."""
+        assert self._tracker is not None and self._perception is not None
+        if self._tracker.hyp is None:
+            self._tracker.reset(
+                self._perception.handle_corners_world, self._perception.panel_corners_world, state.base_pos_world[:2]
+            )
+        p_b, _ = self._arm(state)
+        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        alpha = np.array([0.0, 0.0, -1.0]) if alpha_b is None else np.asarray(alpha_b, dtype=float)
+        rot = quat_to_matrix(state.base_quat_xyzw)
+        self._tracker(alpha, np.asarray(state.base_pos_world, dtype=float), rot, p_b, finger)
+
+    def _wrist_followed(self, cmd: Command, state: RobotState) -> Command:
+        """``cmd`` with its EE orientation turned about the tracked hinge by ``wrist_follow``
+        times the angle the tracker keeps for it (``wrist_follow``)."""
+        t = self._tracker
+        assert t is not None and t.hyp is not None
+        if t.joint >= 4 or t.angles[t.joint] < WRIST_FOLLOW_MIN_RAD:
+            return cmd
+        r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
+        turn = axis_angle_matrix(t.hyp.axes[t.joint], self.config.wrist_follow * float(t.angles[t.joint]))
+        r_w = turn @ r_wh @ quat_to_matrix(cmd.ee_quat_xyzw)
+        self.wrist_followed_steps += 1
+        return replace(cmd, ee_quat_xyzw=Rotation.from_matrix(r_wh.T @ r_w).as_quat())
 
     def _finished(self, cmd: Command, state: RobotState) -> Command:
         """``cmd`` with its EE target sent onto the grasp point where the student, its gripper open,

@@ -805,3 +805,47 @@ def test_the_finisher_leaves_a_moving_a_distant_or_a_closing_student_alone() -> 
     for bad in ({"finish_still_steps": -1}, {"finish_close_m": 0.5}, {"finish_near_m": -0.01}):
         with pytest.raises(ConfigError, match="finish_"):
             PullAssistConfig(**bad)
+
+
+def test_wrist_follow_turns_the_closed_grasp_about_the_tracked_hinge_by_the_part_s_angle() -> None:
+    """wrist_follow: the EE closed on the bar and carried 0.3 rad round the hinge ArtIEst's alpha
+    names (the panel's left edge): the EE orientation command is turned 0.3 rad (times the
+    setting) about that hinge in the world; before the part turns, with the gripper open, on a
+    slide, or with the setting 0, it passes unchanged."""
+    from openheart.rotations import axis_angle_matrix, quat_to_matrix
+    from planner.alpha_track import AlphaTracker
+
+    yaw = 0.3
+    r_wb = rot_z(yaw)  # the states' base orientation (no pitch or roll)
+    hyp = AlphaTracker()
+    hyp.reset(BAR, PANEL, np.array([-0.6, -0.2]))
+    assert hyp.hyp is not None
+    hinge, axis, centre = hyp.hyp.hinge_points[0], hyp.hyp.axes[0], hyp.hyp.handle_centre
+    left_alpha_b = r_wb.T @ hyp.hyp.alphas[0]
+
+    def on_circle(angle: float) -> np.ndarray:
+        return hinge + axis_angle_matrix(axis, angle) @ (centre - hinge)
+
+    def run(setting: float, alpha_b: np.ndarray, close: bool = True) -> tuple[PullAssist, list[Command]]:
+        assist = PullAssist(PullAssistConfig(wrist_follow=setting))
+        assist.reset(_perception(yaw))
+        out = []
+        for angle in (0.0, 0.1, 0.2, 0.3):
+            s = _ee_at(assist, on_circle(angle))
+            cmd = Command(np.array([0.5, 0.0, 0.3]), np.array([0.0, 0.0, 0.0, 1.0]), np.zeros(3), close)
+            out.append(assist(cmd, s, alpha_b))
+        return assist, out
+
+    def turn_world(c: Command) -> np.ndarray:
+        return r_wb @ quat_to_matrix(c.ee_quat_xyzw) @ r_wb.T  # the world turn of the identity command
+
+    for setting in (1.0, 0.5):
+        assist, out = run(setting, left_alpha_b)
+        np.testing.assert_allclose(out[0].ee_quat_xyzw, [0.0, 0.0, 0.0, 1.0], atol=1e-9)  # closed: no turn
+        np.testing.assert_allclose(turn_world(out[-1]), axis_angle_matrix(axis, setting * 0.3), atol=1e-6)
+        assert assist.wrist_followed_steps == 3
+    for assist, out in (run(0.0, left_alpha_b), run(1.0, left_alpha_b, close=False), run(1.0, np.array([0, 0, -1.0]))):
+        assert all(np.allclose(c.ee_quat_xyzw, [0.0, 0.0, 0.0, 1.0]) for c in out)
+        assert assist.wrist_followed_steps == 0
+    with pytest.raises(ConfigError, match="wrist_follow"):
+        PullAssistConfig(wrist_follow=-0.1)
