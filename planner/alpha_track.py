@@ -23,6 +23,14 @@ perceived cuboids, odometry, the EE position and the finger gap of the proprioce
   falls to the EE's. Elsewhere the angle stays as it was. The angle is measured about the hinge
   axis, so the fingers sliding along the handle (along the axis, or along the radius) do not
   move it.
+* **identify** (an option, off by default: :attr:`AlphaTrackConfig.identify_m`): once the EE,
+  holding, has moved ``identify_m`` from where a hold began, the joint whose path fits the held
+  EE's (a circle about a hinge, a line along the panel normal) within
+  :attr:`AlphaTrackConfig.fit_tol_m`, and :attr:`AlphaTrackConfig.fit_margin` times better than
+  any other, replaces the snap's. It names the joint from how the held handle moves, where the
+  grasp holds; with the committed planner's grasps the held EE does not follow the part (the
+  part is flung ahead of it, a pinched knob pivots in the pads), and it names a wrong joint as
+  often as it mends one (docs/planner.md, "Stage 41").
 
 The hinge lines are put on the panel's back face (the side away from the robot) at its edges.
 Every object of the catalogue has its hinge there: for all 75 training and test objects the
