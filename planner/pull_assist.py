@@ -77,6 +77,7 @@ opens more of the test objects on the legged robot (docs/planner.md, "Stage 28",
 
 from __future__ import annotations
 
+import logging
 from collections import deque
 from dataclasses import dataclass, replace
 
@@ -86,11 +87,13 @@ from scipy.spatial.transform import Rotation
 from openheart.contracts import Command, ObjectPerception, RobotState
 from openheart.errors import ConfigError
 from openheart.rotations import axis_angle_matrix, quat_to_matrix, rot_z, yaw_of_quat
-from planner.alpha_track import AlphaTracker
+from planner.alpha_track import JOINTS, AlphaTracker
 from planner.kinematics import arm_kinematics
 from planner.observations import ARM_Q_IN_JOINTS
 from planner.scripted import handle_frame
 from robots import spec
+
+log = logging.getLogger(__name__)
 
 #: ``knob_centre_m``: the most the EE target is moved along the grasp's free axis [m] (about a
 #: knob head's radius), and the largest cosine of the handle's motion with that axis at which
@@ -453,9 +456,16 @@ class PullAssist:
         """Feed ``wrist_follow``'s tracker this step's alpha, EE and finger gap."""
         assert self._tracker is not None and self._perception is not None
         if self._tracker.hyp is None:
-            self._tracker.reset(
-                self._perception.handle_corners_world, self._perception.panel_corners_world, state.base_pos_world[:2]
-            )
+            try:
+                self._tracker.reset(
+                    self._perception.handle_corners_world,
+                    self._perception.panel_corners_world,
+                    state.base_pos_world[:2],
+                )
+            except ValueError as e:  # a panel with no side near the vertical: no hinge to follow
+                log.warning("pull assist wrist_follow off for this episode: %s", e)
+                self._tracker = None
+                return
         p_b, _ = self._arm(state)
         finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
         alpha = np.array([0.0, 0.0, -1.0]) if alpha_b is None else np.asarray(alpha_b, dtype=float)
@@ -467,7 +477,7 @@ class PullAssist:
         times the angle the tracker keeps for it (``wrist_follow``)."""
         t = self._tracker
         assert t is not None and t.hyp is not None
-        if t.joint >= 4 or t.angles[t.joint] < WRIST_FOLLOW_MIN_RAD:
+        if t.joint == JOINTS.index("slide") or t.angles[t.joint] < WRIST_FOLLOW_MIN_RAD:
             return cmd
         r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
         turn = axis_angle_matrix(t.hyp.axes[t.joint], self.config.wrist_follow * float(t.angles[t.joint]))

@@ -849,3 +849,18 @@ def test_wrist_follow_turns_the_closed_grasp_about_the_tracked_hinge_by_the_part
         assert assist.wrist_followed_steps == 0
     with pytest.raises(ConfigError, match="wrist_follow"):
         PullAssistConfig(wrist_follow=-0.1)
+
+
+def test_wrist_follow_on_a_panel_with_no_upright_side_is_off_for_the_episode(caplog: pytest.LogCaptureFixture) -> None:
+    """A perceived panel lying flat has no hinge line the tracker can place: the assist logs it,
+    turns nothing and goes on filtering the episode's commands."""
+    flat = _box((0.0, -0.4, 0.5), (0.6, 0.4, 0.52))
+    assist = PullAssist(PullAssistConfig(wrist_follow=1.0))
+    assist.reset(ObjectPerception(BAR, flat, np.array([-0.6, -0.2, 0.33]), np.array([0.0, 0.0, 0.0, 1.0])))
+    s = _state(np.array([-0.6, -0.2, 0.33]))
+    with caplog.at_level("WARNING", logger="planner.pull_assist"):
+        for _ in range(3):
+            out = assist(_command(assist, s, -0.01 * NORMAL), s, np.array([0.0, 0.3, 0.0]))
+    assert "wrist_follow off for this episode" in caplog.text and caplog.text.count("wrist_follow off") == 1
+    assert assist.wrist_followed_steps == 0 and out.gripper_close
+    assert assist.rolled_steps == 3  # the other filters go on: the grasp across the bar turned onto it
