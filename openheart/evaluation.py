@@ -426,7 +426,7 @@ def run_episode(
         res.pull_assist_centred = int(assist.centred_steps)
         res.pull_assist_backed = int(assist.backed_steps)
         res.pull_assist_rolled = int(assist.rolled_steps)
-        res.pull_assist_wrist_followed = int(getattr(assist, "wrist_followed_steps", 0))
+        res.pull_assist_wrist_followed = int(assist.wrist_followed_steps)
         res.pull_assist_pinned = int(assist.pinned_steps)
         res.pull_assist_finished = int(assist.finished_steps)
         res.pull_assist_finish_closes = int(assist.finish_closes)
@@ -653,7 +653,7 @@ def _group_summary(rs: list[EpisodeResult]) -> dict[str, Any]:
         "episodes": len(rs),
         "success_rate": float(np.mean([r.success for r in rs])),
         "mean_open_fraction": float(np.mean([r.open_fraction for r in rs])),
-        "open_at_end_rate": float(np.mean([r.final_open_fraction >= SUCCESS_FRACTION for r in rs])),
+        "open_at_end_rate": _open_at_end_rate(rs),
         "falls": int(sum(r.fell for r in rs)),
     }
 
@@ -665,13 +665,16 @@ def open_at_end(results: list[EpisodeResult]) -> dict[str, Any]:
     (:attr:`EpisodeResult.openings` of 2 or more); ``mean_openings`` over the successes."""
     wins = [r for r in results if r.success]
     return {
-        "open_at_end_rate": (
-            float(np.mean([r.final_open_fraction >= SUCCESS_FRACTION for r in results])) if results else 0.0
-        ),
+        "open_at_end_rate": _open_at_end_rate(results),
         "mean_final_open_fraction": float(np.mean([r.final_open_fraction for r in results])) if results else 0.0,
         "reopened_episodes": int(sum(r.openings >= 2 for r in wins)),
         "mean_openings": float(np.mean([r.openings for r in wins])) if wins else None,
     }
+
+
+def _open_at_end_rate(results: list[EpisodeResult]) -> float:
+    """Share of the episodes that end with the part open at least SUCCESS_FRACTION (0 for none)."""
+    return float(np.mean([r.final_open_fraction >= SUCCESS_FRACTION for r in results])) if results else 0.0
 
 
 class OpeningCounter:

@@ -103,7 +103,6 @@ def proprioception(
 ) -> np.ndarray:
     """(PROPRIO_DIM,) one step of proprioception (see the module doc)."""
     gravity_base = -quat_to_matrix(state.base_quat_xyzw)[2, :]
-    q_left = state.joint_pos[spec.JOINT_NAMES.index("left_finger")]
     return np.concatenate(
         [
             state.joint_pos[ARM_Q_IN_JOINTS],
@@ -115,7 +114,7 @@ def proprioception(
             ee_rot_heading[:, 0],
             ee_rot_heading[:, 1],
             gravity_base,
-            [spec.finger_distance_m(q_left)],
+            [spec.finger_gap_m(state.joint_pos)],
         ]
     )
 

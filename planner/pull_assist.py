@@ -467,7 +467,7 @@ class PullAssist:
                 self._tracker = None
                 return
         p_b, _ = self._arm(state)
-        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        finger = spec.finger_gap_m(state.joint_pos)
         alpha = np.array([0.0, 0.0, -1.0]) if alpha_b is None else np.asarray(alpha_b, dtype=float)
         rot = quat_to_matrix(state.base_quat_xyzw)
         self._tracker(alpha, np.asarray(state.base_pos_world, dtype=float), rot, p_b, finger)
@@ -626,7 +626,7 @@ class PullAssist:
         if not cmd.gripper_close and self._moving_out is not None and self._held < cfg.hold_steps:
             return self._hold(cmd, state)
         self._held = 0
-        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        finger = spec.finger_gap_m(state.joint_pos)
         speed = 0.0 if self._prev_finger is None else abs(finger - self._prev_finger) / self.control_dt_s
         self._closed_steps = self._closed_steps + 1 if cmd.gripper_close else 0
         self._prev_finger = finger

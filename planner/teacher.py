@@ -243,7 +243,7 @@ class FeedbackTeacher:
         r_wh = rot_z(yaw)
         base = np.asarray(state.base_pos_world, dtype=float)
         ee = self.ee_world(state)
-        finger = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+        finger = spec.finger_gap_m(state.joint_pos)
         finger_speed = 0.0 if self._prev_finger_m is None else abs(finger - self._prev_finger_m) / self.control_dt_s
         self._prev_finger_m = finger
         to_handle = float(np.linalg.norm(ee - hc))

@@ -149,7 +149,7 @@ class TracingPlanner(DaggerPlanner):
             ee = teacher.ee_world(state)
             d = float(np.linalg.norm(ee - self._priv.handle_centre))
             teacher_close = bool(self.labels[-1][9] > 0)
-            gap = spec.finger_distance_m(float(state.joint_pos[spec.JOINT_NAMES.index("left_finger")]))
+            gap = spec.finger_gap_m(state.joint_pos)
             r_wh = rot_z(yaw_of_quat(state.base_quat_xyzw))
             base = np.asarray(state.base_pos_world)
             lead = base + r_wh @ np.asarray(cmd.ee_pos_m) - ee

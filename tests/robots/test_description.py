@@ -190,3 +190,11 @@ def test_arm_model_is_the_arm_in_the_base_frame() -> None:
         ee_arm = arm_data.oMf[arm.getFrameId(spec.EE_FRAME)]
         np.testing.assert_allclose(ee_arm.translation, ee_full.translation, atol=1e-9)
         np.testing.assert_allclose(ee_arm.rotation, ee_full.rotation, atol=1e-9)
+
+
+def test_the_finger_gap_reads_the_left_finger_of_a_joint_vector() -> None:
+    q = np.zeros(len(spec.JOINT_NAMES))
+    q[spec.JOINT_NAMES.index("left_finger")] = 0.03
+    q[spec.JOINT_NAMES.index("right_finger")] = -0.5  # not read
+    assert spec.finger_gap_m(q) == pytest.approx(2.0 * (0.03 - spec.FINGER_PAD_INSET_M))
+    assert spec.finger_gap_m(q) == spec.finger_distance_m(0.03)
