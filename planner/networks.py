@@ -376,18 +376,23 @@ class PlannerModel(nn.Module):
             return torch.cat([ext_in, place], -1), torch.cat([prop_in, place], -1)
         return ext_in, prop_in
 
-    def features(self, obs: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor, ArtiestOut, dict[str, torch.Tensor]]:
-        """(actor input, critic input, ArtIEst outputs, groups)."""
+    def features(
+        self, obs: torch.Tensor, detach: bool = True
+    ) -> tuple[torch.Tensor, torch.Tensor, ArtiestOut, dict[str, torch.Tensor]]:
+        """(actor input, critic input, ArtIEst outputs, groups). ``detach``: the history latent
+        and ``alpha_mix`` enter the actor's input without their gradient, as training needs (the
+        VAE and ArtIEst learn from their own losses); ``False`` keeps it (:meth:`action_mean`)."""
         g = self.groups(obs)
         mu, _ = self.vae.encode(g["history"])
-        ext_in, prop_in = self.artiest_inputs(g, mu.detach())
-        art = self.artiest(ext_in, prop_in, mu.detach(), g["orientation"])
+        z = mu.detach() if detach else mu
+        ext_in, prop_in = self.artiest_inputs(g, z)
+        art = self.artiest(ext_in, prop_in, z, g["orientation"])
         actor_in = torch.cat(
             [
                 g["proprio"],
-                mu.detach(),
+                z,
                 g["safe_handle"],
-                art.alpha_mix.detach(),
+                art.alpha_mix.detach() if detach else art.alpha_mix,
                 g["ee_to_handle"],
                 g["heading"],
                 *self.history_taps(g["history"]),
@@ -416,6 +421,13 @@ class PlannerModel(nn.Module):
             for g in groups
             for c in range(PROPRIO_GROUPS[g].start, PROPRIO_GROUPS[g].stop)
         ]
+
+    def action_mean(self, obs: torch.Tensor) -> torch.Tensor:
+        """The actor's action mean for ``obs``, differentiable with respect to every input along
+        every path, ArtIEst and the history encoder included (saliency,
+        :func:`planner.paper_figures.point_saliency`)."""
+        actor_in, _, _, _ = self.features(obs, detach=False)
+        return self.actor(actor_in)
 
     def distribution(self, actor_in: torch.Tensor) -> torch.distributions.Normal:
         mean = self.actor(actor_in)

@@ -180,6 +180,12 @@ class LearnedPlanner:
         self.last_alpha_mix = self.last_actor_in[self.model.alpha_in_actor].astype(float)
         return action
 
+    @property
+    def frozen_channels(self) -> np.ndarray:
+        """(D,) bool: the observation channels that never varied in training, which
+        :meth:`hold_frozen` holds at their training mean."""
+        return self._frozen.copy()
+
     def observation(self, state: RobotState, perception: ObjectPerception) -> np.ndarray:
         """This step's flat observation, with the frozen channels held at their training mean."""
         obs, _ = self.features.observe(state, perception.base_pos_world, perception.base_quat_xyzw)
