@@ -55,6 +55,7 @@ class DistillConfig:
     lr: float = 1e-3
     seed: int = 0
     walk: bool = False  # random base velocities too (needs an expert that trots)
+    stand_share: float = 0.25  # with walk: the share of command segments that stand still
     ee_box_m: tuple[tuple[float, float], ...] = ((0.35, 0.6), (-0.2, 0.2), (0.1, 0.4))
     net: LearnedLowLevelConfig = field(default_factory=LearnedLowLevelConfig)
 
@@ -67,6 +68,12 @@ class DistillResult:
     student_episodes: int
     student_ee_err_m: float
     train_mse: float
+    #: With walk: over the student's evaluation episodes, the mean of |segment-mean base velocity
+    #: - command| (vx, vy [m/s]) over the command segments it walked >= 1 s of (from 1 s after
+    #: the change; the trot's sway averages out), and yaw rate [rad/s]; ``None`` without walk.
+    student_vel_err_mps: float | None = None
+    student_yaw_err_radps: float | None = None
+    student_segments: int = 0
 
 
 class CommandSampler:
@@ -82,7 +89,7 @@ class CommandSampler:
             lo, hi = np.array(self.cfg.ee_box_m).T
             ee = self.rng.uniform(lo, hi) if t_s > 0 else np.array(DEFAULT_EE_POS_M)
             vel = np.zeros(3)
-            if self.cfg.walk and t_s > 0:
+            if self.cfg.walk and t_s > 0 and self.rng.random() >= self.cfg.stand_share:
                 vel = self.rng.uniform([-0.3, -0.3, -0.8], [0.6, 0.3, 0.8])
             self.current = Command(
                 ee_pos_m=ee,
@@ -122,19 +129,32 @@ def rollout(
     rng: np.random.Generator,
     cfg: DistillConfig,
     builder: ObservationBuilder,
-) -> tuple[np.ndarray, np.ndarray, bool, float]:
-    """One episode. Returns (observations, expert labels, fell, mean EE error [m])."""
+) -> tuple[np.ndarray, np.ndarray, bool, float, list[tuple[np.ndarray, np.ndarray]]]:
+    """One episode. Returns (observations, expert labels, fell, mean EE error [m], and per
+    command segment that lasted past its first second, (command, mean measured (vx, vy, yaw
+    rate) from then on))."""
     limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
     world.set_q_pinocchio(standing_configuration())
     state = world.robot_state()
     expert.reset(state)
+    builder.reset()
     sampler = CommandSampler(cfg, rng)
     decim = max(1, round(expert.control_dt_s / world.dt_s))
     obs_l, lab_l, ee_err = [], [], []
+    segments: list[tuple[np.ndarray, np.ndarray]] = []
+    seg_cmd: np.ndarray | None = None
+    seg_start = 0.0
+    seg_v: list[np.ndarray] = []
     fell = False
     for k in range(int(seconds / expert.control_dt_s)):
         state = world.robot_state(seq=k)
         cmd = sampler(state.stamp_s)
+        if seg_cmd is None or not np.array_equal(cmd.base_vel, seg_cmd):
+            if seg_cmd is not None and seg_v:
+                segments.append((seg_cmd, np.mean(seg_v, axis=0)))
+            seg_cmd, seg_start, seg_v = cmd.base_vel.copy(), state.stamp_s, []
+        elif state.stamp_s - seg_start >= 1.0:
+            seg_v.append(np.array([state.v[0], state.v[1], state.v[5]]))
         label = _residual_label(expert.step(state, cmd), world, limits)
         obs = builder(state, cmd)
         obs_l.append(obs)
@@ -147,7 +167,9 @@ def rollout(
         if _fallen(world):
             fell = True
             break
-    return np.array(obs_l), np.array(lab_l), fell, float(np.mean(ee_err[len(ee_err) // 3 :]))
+    if not fell and seg_cmd is not None and seg_v:
+        segments.append((seg_cmd, np.mean(seg_v, axis=0)))
+    return np.array(obs_l), np.array(lab_l), fell, float(np.mean(ee_err[len(ee_err) // 3 :])), segments
 
 
 def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResult:
@@ -159,7 +181,7 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
     rng = np.random.default_rng(cfg.seed)
     world = World()
     expert = make_low_level(cfg.expert)
-    builder = ObservationBuilder()
+    builder = ObservationBuilder(cfg.net.gait_clock, expert.control_dt_s)
     policy = TorquePolicy(cfg.net)
     opt = torch.optim.Adam(policy.parameters(), lr=cfg.lr)
 
@@ -174,7 +196,7 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
     for it in bar:
         beta = cfg.beta0 * cfg.beta_decay**it
         for _ in range(cfg.episodes_per_iteration):
-            o, lab, _, _ = rollout(world, expert, None if it == 0 else student, beta, cfg.episode_s, rng, cfg, builder)
+            o, lab, *_ = rollout(world, expert, None if it == 0 else student, beta, cfg.episode_s, rng, cfg, builder)
             all_obs.append(o)
             all_lab.append(lab)
         obs_t = torch.as_tensor(np.concatenate(all_obs), dtype=torch.float32)
@@ -185,11 +207,14 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
         bar.set_postfix(samples=len(obs_t), mse=f"{mse:.4f}", beta=f"{beta:.2f}")
     # Evaluate the student alone.
     falls, errs = 0, []
+    segments: list[tuple[np.ndarray, np.ndarray]] = []
     n_eval = max(2, cfg.episodes_per_iteration)
     for _ in range(n_eval):
-        _, _, fell, err = rollout(world, expert, student, 0.0, cfg.episode_s, rng, cfg, builder)
+        _, _, fell, err, segs = rollout(world, expert, student, 0.0, cfg.episode_s, rng, cfg, builder)
         falls += int(fell)
         errs.append(err)
+        segments += segs
+    walked = [(c, v) for c, v in segments if np.any(c != 0.0)] if cfg.walk else []
     result = DistillResult(
         samples=int(sum(len(o) for o in all_obs)),
         wall_s=time.perf_counter() - t0,
@@ -197,6 +222,9 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
         student_episodes=n_eval,
         student_ee_err_m=float(np.mean(errs)),
         train_mse=mse,
+        student_vel_err_mps=float(np.mean([np.linalg.norm(v[:2] - c[:2]) for c, v in walked])) if walked else None,
+        student_yaw_err_radps=float(np.mean([abs(v[2] - c[2]) for c, v in walked])) if walked else None,
+        student_segments=len(walked),
     )
     save_policy(out, policy, cfg.net, {"distill_config": asdict(cfg), "result": asdict(result)})
     log.info("wrote %s: %s", out, json.dumps(asdict(result)))

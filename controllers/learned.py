@@ -22,6 +22,24 @@ gripper close                1    0 / 1
 base height                  1    [m] (odometry)
 ==========================  ====  =======================================
 
+With ``gait_clock`` (:class:`LearnedLowLevelConfig`, the default for new checkpoints;
+``GAIT_OBS_DIM`` = 27 more, 91 in all) the low level runs the whole-body QP's own trot clock
+(:class:`controllers.gait.TrotScheduler`, advanced by each step's base-velocity command, as the
+QP advances it) and also observes:
+
+==========================  ====  =======================================
+walking                      1    0 / 1 (the clock runs)
+gait phase                   2    sin, cos of 2 pi phi
+scheduled stance             4    0 / 1 per leg (``spec.FOOT_FRAMES`` order)
+swing progress               4    [0, 1] per leg (0 in stance)
+foot contact                 4    0 / 1 per leg (the touch sensors)
+foot positions              12    [m] from the base, heading frame (FK)
+==========================  ====  =======================================
+
+A trot is a clock-driven pattern: without the clock the network cannot tell which pair of
+legs the expert was about to lift, and a walking student distilled without it fell in every
+episode.
+
 Action: (19,) a torque *residual* on top of a fixed joint PD to the nominal stance,
 normalised by each motor's limit: ``tau = limit * a + kp (q_nom - q) - kd qd``. The
 PD gives the student the structural stiffness a standing robot needs, so its
@@ -41,6 +59,7 @@ import torch
 from scipy.spatial.transform import Rotation
 from torch import nn
 
+from controllers.gait import GaitConfig, TrotScheduler
 from openheart.contracts import Command, JointCommand, RobotState
 from openheart.errors import CheckpointError
 from openheart.standing import JointPD, standing_targets
@@ -48,6 +67,8 @@ from robots import spec
 from robots.loaders import pinocchio_model
 
 LOWLEVEL_OBS_DIM = 64
+#: Observations the gait clock adds (see the module docstring).
+GAIT_OBS_DIM = 27
 #: The residual may reach this many times a motor's limit (the sum is clipped by the motor).
 RESIDUAL_RANGE = 1.0
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "learned_lowlevel.pt"
@@ -58,8 +79,14 @@ class LearnedLowLevelConfig:
     """Network shape; saved beside every checkpoint."""
 
     hidden: tuple[int, ...] = (256, 256, 128)
-    obs_dim: int = LOWLEVEL_OBS_DIM
+    obs_dim: int = LOWLEVEL_OBS_DIM + GAIT_OBS_DIM
     act_dim: int = len(spec.ACTUATOR_NAMES)
+    gait_clock: bool = True
+
+    def __post_init__(self) -> None:
+        want = LOWLEVEL_OBS_DIM + (GAIT_OBS_DIM if self.gait_clock else 0)
+        if self.obs_dim != want:
+            raise ValueError(f"obs_dim {self.obs_dim} does not match gait_clock={self.gait_clock} ({want})")
 
 
 class TorquePolicy(nn.Module):
@@ -87,13 +114,28 @@ class TorquePolicy(nn.Module):
 
 
 class ObservationBuilder:
-    """Builds the low-level observation from a state and a command (shape (64,))."""
+    """Builds the low-level observation from a state and a command (shape (64,), or (91,) with
+    the gait clock). With the clock, every call is one control step: it advances the clock by
+    ``control_dt_s`` with the command (call :meth:`reset` at an episode's start)."""
 
-    def __init__(self) -> None:
+    def __init__(self, gait_clock: bool = False, control_dt_s: float = 0.002) -> None:
         self.model = pinocchio_model()
         self.data = self.model.createData()
         self.ee_frame = self.model.getFrameId(spec.EE_FRAME)
+        self.foot_frames = [self.model.getFrameId(f) for f in spec.FOOT_FRAMES]
         self.q_nominal = spec.standing_pose().vector()
+        self.control_dt_s = control_dt_s
+        # The whole-body QP's trot, so a student sees the clock its expert walks by.
+        self.gait = GaitConfig()
+        self.clock = TrotScheduler(self.gait) if gait_clock else None
+
+    @property
+    def dim(self) -> int:
+        return LOWLEVEL_OBS_DIM + (GAIT_OBS_DIM if self.clock is not None else 0)
+
+    def reset(self) -> None:
+        if self.clock is not None:
+            self.clock.reset()
 
     def __call__(self, state: RobotState, command: Command) -> np.ndarray:
         rot_wb = Rotation.from_quat(state.q[3:7]).as_matrix()
@@ -101,6 +143,25 @@ class ObservationBuilder:
         pin.framesForwardKinematics(self.model, self.data, state.q)
         rot_wh, p_wh = state.T_world_heading()
         ee_h = rot_wh.T @ (self.data.oMf[self.ee_frame].translation - p_wh)
+        base = self._base(state, command, gravity_b, ee_h)
+        if self.clock is None:
+            return base
+        self.clock.advance(self.control_dt_s, self.gait.trots(command.base_vel))
+        legs = self.clock.legs()
+        phi = 2.0 * np.pi * self.clock.phi
+        feet = [rot_wh.T @ (self.data.oMf[f].translation - state.q[:3]) for f in self.foot_frames]
+        return np.concatenate(
+            [
+                base,
+                [float(self.clock.walking), np.sin(phi), np.cos(phi)],
+                [float(leg.stance) for leg in legs],
+                [leg.progress for leg in legs],
+                np.asarray(state.foot_contact, dtype=float),
+                np.concatenate(feet),
+            ]
+        )
+
+    def _base(self, state: RobotState, command: Command, gravity_b: np.ndarray, ee_h: np.ndarray) -> np.ndarray:
         return np.concatenate(
             [
                 gravity_b,
@@ -132,13 +193,14 @@ class LearnedLowLevel:
         self.control_dt_s = control_dt_s
         path = Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINT
         self.policy, self.config = load_policy(path)
-        self.obs = ObservationBuilder()
+        self.obs = ObservationBuilder(self.config.gait_clock, control_dt_s)
         self.limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
         self.pd = JointPD.default()
         self.pd_target = standing_targets()
 
     def reset(self, state: RobotState) -> None:
         del state
+        self.obs.reset()
 
     def act_normalised(self, state: RobotState, command: Command) -> np.ndarray:
         with torch.no_grad():
@@ -173,6 +235,7 @@ def load_policy(path: Path) -> tuple[TorquePolicy, LearnedLowLevelConfig]:
         blob = torch.load(path, map_location="cpu", weights_only=False)
         cfg_d = dict(blob["config"])
         cfg_d["hidden"] = tuple(cfg_d["hidden"])
+        cfg_d.setdefault("gait_clock", False)  # checkpoints from before the clock
         cfg = LearnedLowLevelConfig(**cfg_d)
         policy = TorquePolicy(cfg)
         policy.load_state_dict(blob["state_dict"])

@@ -109,9 +109,13 @@ class EpisodeRecord:
         return int(hit[0]) if hit.size else None
 
 
-def load_planner(checkpoint: Path | str = DEFAULT_CHECKPOINT, pull_assist: bool = True) -> RecordingPlanner:
-    """The planner ``openheart eval`` runs on the full stack (its pull assist included)."""
-    planner = RecordingPlanner.from_checkpoint(checkpoint, base_vel_limit=QP_BASE_VEL_LIMIT)
+def load_planner(
+    checkpoint: Path | str = DEFAULT_CHECKPOINT, pull_assist: bool = True, low_level: str = "qp"
+) -> RecordingPlanner:
+    """The planner ``openheart eval`` runs on ``low_level`` (its pull assist included; on the
+    legged robot, the base-velocity command held inside the QP's trotting envelope)."""
+    limit = QP_BASE_VEL_LIMIT if low_level == "qp" else None
+    planner = RecordingPlanner.from_checkpoint(checkpoint, base_vel_limit=limit)
     if pull_assist:
         from planner.pull_assist import PullAssist
 
@@ -141,7 +145,7 @@ def record_episode(
 ) -> EpisodeRecord:
     """Run the eval's episode ``episode`` of object ``name`` and record it step by step."""
     index, obj, _ = find_object(name)
-    planner = load_planner(checkpoint)
+    planner = load_planner(checkpoint, low_level=low_level)
     views: list[StepView] = []
     ep_seed = episode_seed(seed, index, episode)
     res = run_episode(obj, planner, low_level, ep_seed, episode_s=episode_s, on_step=views.append)
@@ -314,6 +318,7 @@ def plot_transition(records: list[EpisodeRecord], out: Path) -> None:
         _shade_contact(ax, rec)
         for k in ESTIMATES:
             ax.plot(rec.t_s, rec.errors[k], color=colours[k], lw=1.2 if k == "mix" else 0.9, label=f"{names[k]} error")
+        ax.plot(rec.t_s, rec.gate_best, color="0.4", ls="--", lw=0.7, label="best any gate could give")
         ax.set_ylabel("direction error [rad]")
         ax.set_ylim(0, np.pi)
         ax_g = ax.twinx()

@@ -37,7 +37,7 @@ def test_the_recorded_episode_is_the_evals_and_every_step_is_read(record) -> Non
 
     k = next(i for i, o in enumerate(list_objects("train")) if o.name == OBJECT)
     assert record.seed == episode_seed(0, k, 0)
-    res = run_episode(list_objects("train")[k], load_planner(), "ideal", record.seed, episode_s=4.0)
+    res = run_episode(list_objects("train")[k], load_planner(low_level="ideal"), "ideal", record.seed, episode_s=4.0)
     # alpha_mix's error is the one the eval measures, step for step.
     assert np.allclose(record.errors["mix"], res.err_entire)
     assert res.success == record.success
