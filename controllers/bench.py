@@ -344,3 +344,57 @@ def run_step_response(args: argparse.Namespace) -> int:
     out["wall_s"] = time.perf_counter() - t0
     print(json.dumps(out, indent=None if args.json else 2))
     return 0
+
+
+def run_low_level(args: argparse.Namespace) -> int:
+    """Entry point of ``openheart bench low-level``: one low level alone on random commands (the
+    distillation's: EE targets, and with ``--walk`` base velocities, every 1-3 s). The same
+    ``--seed`` gives every low level the same commands, so two runs compare the two."""
+    from dataclasses import asdict
+
+    from tqdm import tqdm
+
+    from controllers.distill import DistillConfig, SegmentVelocity, drive
+    from openheart.lowlevel import make_low_level
+    from openheart.world import World
+
+    if args.episodes < 1 or args.episode_s <= 0:
+        raise ConfigError("--episodes must be >= 1 and --episode-s > 0")
+    kwargs = {"checkpoint": args.checkpoint} if args.checkpoint is not None else {}
+    if kwargs and args.low_level != "learned":
+        raise ConfigError("--checkpoint is the learned low level's")
+    low = make_low_level(args.low_level, **kwargs)
+    cfg = DistillConfig(walk=bool(args.walk))
+    world = World()
+    t0 = time.perf_counter()
+    runs = []
+    bar = tqdm(range(args.episodes), desc=f"{args.low_level} episodes", file=sys.stderr)
+    for ep in bar:
+        runs.append(drive(low, world, float(args.episode_s), np.random.default_rng([int(args.seed), ep]), cfg))
+        bar.set_postfix(falls=sum(r["fell"] for r in runs))
+    vel_err, yaw_err, n_seg = SegmentVelocity.errors([s for r in runs for s in r["segments"]])
+    step_ms = 1e3 * np.array([s for r in runs for s in r["step_s"]])
+    out = {
+        "low_level": args.low_level,
+        "checkpoint": None if args.checkpoint is None else str(args.checkpoint),
+        "walk": bool(args.walk),
+        "episodes": args.episodes,
+        "episode_s": float(args.episode_s),
+        "seed": int(args.seed),
+        "falls": int(sum(r["fell"] for r in runs)),
+        "mean_s_before_fall": float(np.mean([r["seconds"] for r in runs if r["fell"]]))
+        if any(r["fell"] for r in runs)
+        else None,
+        "ee_err_m": float(np.mean([r["ee_err_m"] for r in runs])),
+        "vel_err_mps": vel_err,
+        "yaw_rate_err_radps": yaw_err,
+        "walking_segments": n_seg,
+        "step_ms_median": float(np.median(step_ms)),
+        "step_ms_p99": float(np.percentile(step_ms, 99)),
+        "commands": asdict(cfg) | {"net": None},
+        "wall_s": time.perf_counter() - t0,
+        "machine": machine(),
+        "versions": versions(),
+    }
+    print(json.dumps(out, indent=None if args.json else 2))
+    return 0

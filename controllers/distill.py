@@ -16,6 +16,7 @@ import time
 from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import torch
@@ -28,7 +29,7 @@ from controllers.learned import (
     TorquePolicy,
     save_policy,
 )
-from openheart.contracts import DEFAULT_EE_POS_M, Command, JointCommand, LowLevelController
+from openheart.contracts import DEFAULT_EE_POS_M, Command, JointCommand, LowLevelController, RobotState
 from openheart.standing import JointPD, standing_targets
 from openheart.world import ACTUATED_IN_JOINTS, World
 from robots import spec
@@ -120,6 +121,46 @@ def _residual_label(jc: JointCommand, world: World, limits: np.ndarray) -> np.nd
     return np.clip((tau - _pd_torques(world)) / limits, -bound, bound)
 
 
+class SegmentVelocity:
+    """Per command segment that lasts past its first second: (command, the mean measured
+    (vx, vy [m/s] base frame, yaw rate [rad/s]) from 1 s after the change on), so the trot's sway
+    averages out."""
+
+    SETTLE_S = 1.0
+
+    def __init__(self) -> None:
+        self.segments: list[tuple[np.ndarray, np.ndarray]] = []
+        self._cmd: np.ndarray | None = None
+        self._start = 0.0
+        self._v: list[np.ndarray] = []
+
+    def add(self, state: RobotState, base_vel: np.ndarray) -> None:
+        if self._cmd is None or not np.array_equal(base_vel, self._cmd):
+            self.close()
+            self._cmd, self._start, self._v = base_vel.copy(), state.stamp_s, []
+        elif state.stamp_s - self._start >= self.SETTLE_S:
+            self._v.append(np.array([state.v[0], state.v[1], state.v[5]]))
+
+    def close(self) -> None:
+        """End the current segment (at a change, or the episode's end)."""
+        if self._cmd is not None and self._v:
+            self.segments.append((self._cmd, np.mean(self._v, axis=0)))
+        self._cmd, self._v = None, []
+
+    @staticmethod
+    def errors(segments: list[tuple[np.ndarray, np.ndarray]]) -> tuple[float | None, float | None, int]:
+        """(mean |v - v_cmd| over (vx, vy) [m/s], mean |yaw rate error| [rad/s], segments) of the
+        segments that walk (a non-zero command)."""
+        walked = [(c, v) for c, v in segments if np.any(c != 0.0)]
+        if not walked:
+            return None, None, 0
+        return (
+            float(np.mean([np.linalg.norm(v[:2] - c[:2]) for c, v in walked])),
+            float(np.mean([abs(v[2] - c[2]) for c, v in walked])),
+            len(walked),
+        )
+
+
 def rollout(
     world: World,
     expert: LowLevelController,
@@ -130,9 +171,8 @@ def rollout(
     cfg: DistillConfig,
     builder: ObservationBuilder,
 ) -> tuple[np.ndarray, np.ndarray, bool, float, list[tuple[np.ndarray, np.ndarray]]]:
-    """One episode. Returns (observations, expert labels, fell, mean EE error [m], and per
-    command segment that lasted past its first second, (command, mean measured (vx, vy, yaw
-    rate) from then on))."""
+    """One episode. Returns (observations, expert labels, fell, mean EE error [m], and the
+    :class:`SegmentVelocity` segments of an episode that did not fall)."""
     limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
     world.set_q_pinocchio(standing_configuration())
     state = world.robot_state()
@@ -141,20 +181,12 @@ def rollout(
     sampler = CommandSampler(cfg, rng)
     decim = max(1, round(expert.control_dt_s / world.dt_s))
     obs_l, lab_l, ee_err = [], [], []
-    segments: list[tuple[np.ndarray, np.ndarray]] = []
-    seg_cmd: np.ndarray | None = None
-    seg_start = 0.0
-    seg_v: list[np.ndarray] = []
+    speed = SegmentVelocity()
     fell = False
     for k in range(int(seconds / expert.control_dt_s)):
         state = world.robot_state(seq=k)
         cmd = sampler(state.stamp_s)
-        if seg_cmd is None or not np.array_equal(cmd.base_vel, seg_cmd):
-            if seg_cmd is not None and seg_v:
-                segments.append((seg_cmd, np.mean(seg_v, axis=0)))
-            seg_cmd, seg_start, seg_v = cmd.base_vel.copy(), state.stamp_s, []
-        elif state.stamp_s - seg_start >= 1.0:
-            seg_v.append(np.array([state.v[0], state.v[1], state.v[5]]))
+        speed.add(state, cmd.base_vel)
         label = _residual_label(expert.step(state, cmd), world, limits)
         obs = builder(state, cmd)
         obs_l.append(obs)
@@ -167,9 +199,45 @@ def rollout(
         if _fallen(world):
             fell = True
             break
-    if not fell and seg_cmd is not None and seg_v:
-        segments.append((seg_cmd, np.mean(seg_v, axis=0)))
+    speed.close()
+    segments = [] if fell else speed.segments
     return np.array(obs_l), np.array(lab_l), fell, float(np.mean(ee_err[len(ee_err) // 3 :])), segments
+
+
+def drive(
+    low: LowLevelController, world: World, seconds: float, rng: np.random.Generator, cfg: DistillConfig
+) -> dict[str, Any]:
+    """One episode of random commands (:class:`CommandSampler`) with ``low`` alone driving: fell,
+    mean EE error [m] over its last two thirds, :class:`SegmentVelocity` segments and step times [s]."""
+    world.set_q_pinocchio(standing_configuration())
+    low.reset(world.robot_state())
+    builder = ObservationBuilder()
+    sampler = CommandSampler(cfg, rng)
+    decim = max(1, round(low.control_dt_s / world.dt_s))
+    speed = SegmentVelocity()
+    ee_err, step_s = [], []
+    fell = False
+    for k in range(int(seconds / low.control_dt_s)):
+        state = world.robot_state(seq=k)
+        cmd = sampler(state.stamp_s)
+        speed.add(state, cmd.base_vel)
+        ee_err.append(float(np.linalg.norm(builder(state, cmd)[52:55])))
+        t0 = time.perf_counter()
+        jc = low.step(state, cmd)
+        step_s.append(time.perf_counter() - t0)
+        world.apply_joint_command(jc)
+        world.step(decim)
+        if _fallen(world):
+            fell = True
+            break
+    speed.close()
+    return {
+        "fell": fell,
+        "seconds": len(ee_err) * low.control_dt_s,
+        "ee_err_m": float(np.mean(ee_err[len(ee_err) // 3 :])),
+        "segments": [] if fell else speed.segments,
+        "step_s": step_s,
+    }
 
 
 def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResult:
@@ -181,7 +249,7 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
     rng = np.random.default_rng(cfg.seed)
     world = World()
     expert = make_low_level(cfg.expert)
-    builder = ObservationBuilder(cfg.net.gait_clock, expert.control_dt_s)
+    builder = ObservationBuilder(cfg.net.gait_clock, expert.control_dt_s, cfg.net.swing_targets)
     policy = TorquePolicy(cfg.net)
     opt = torch.optim.Adam(policy.parameters(), lr=cfg.lr)
 
@@ -214,7 +282,7 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
         falls += int(fell)
         errs.append(err)
         segments += segs
-    walked = [(c, v) for c, v in segments if np.any(c != 0.0)] if cfg.walk else []
+    vel_err, yaw_err, n_seg = SegmentVelocity.errors(segments)
     result = DistillResult(
         samples=int(sum(len(o) for o in all_obs)),
         wall_s=time.perf_counter() - t0,
@@ -222,9 +290,9 @@ def distill(cfg: DistillConfig, out: Path, progress: bool = True) -> DistillResu
         student_episodes=n_eval,
         student_ee_err_m=float(np.mean(errs)),
         train_mse=mse,
-        student_vel_err_mps=float(np.mean([np.linalg.norm(v[:2] - c[:2]) for c, v in walked])) if walked else None,
-        student_yaw_err_radps=float(np.mean([abs(v[2] - c[2]) for c, v in walked])) if walked else None,
-        student_segments=len(walked),
+        student_vel_err_mps=vel_err,
+        student_yaw_err_radps=yaw_err,
+        student_segments=n_seg,
     )
     save_policy(out, policy, cfg.net, {"distill_config": asdict(cfg), "result": asdict(result)})
     log.info("wrote %s: %s", out, json.dumps(asdict(result)))

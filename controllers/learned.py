@@ -36,6 +36,11 @@ foot contact                 4    0 / 1 per leg (the touch sensors)
 foot positions              12    [m] from the base, heading frame (FK)
 ==========================  ====  =======================================
 
+With ``swing_targets`` as well (``SWING_OBS_DIM`` = 12 more) it also observes, per leg, where
+the QP's swing reference puts the foot now, less where the foot is (heading frame [m]; zero in
+stance): the same lift-off point, Raibert + capture-point foothold and swing curve as the QP
+(:func:`controllers.gait.foothold`, :func:`controllers.gait.swing_reference`).
+
 A trot is a clock-driven pattern: without the clock the network cannot tell which pair of
 legs the expert was about to lift, and a walking student distilled without it fell in every
 episode.
@@ -59,16 +64,18 @@ import torch
 from scipy.spatial.transform import Rotation
 from torch import nn
 
-from controllers.gait import GaitConfig, TrotScheduler
+from controllers.gait import GaitConfig, LegPhase, TrotScheduler, foothold, swing_reference
 from openheart.contracts import Command, JointCommand, RobotState
 from openheart.errors import CheckpointError
 from openheart.standing import JointPD, standing_targets
 from robots import spec
-from robots.loaders import pinocchio_model
+from robots.loaders import pinocchio_model, standing_configuration
 
 LOWLEVEL_OBS_DIM = 64
 #: Observations the gait clock adds (see the module docstring).
 GAIT_OBS_DIM = 27
+#: Observations the swing-foot targets add on top of the clock's.
+SWING_OBS_DIM = 12
 #: The residual may reach this many times a motor's limit (the sum is clipped by the motor).
 RESIDUAL_RANGE = 1.0
 DEFAULT_CHECKPOINT = Path(__file__).resolve().parent / "checkpoints" / "learned_lowlevel.pt"
@@ -82,11 +89,27 @@ class LearnedLowLevelConfig:
     obs_dim: int = LOWLEVEL_OBS_DIM + GAIT_OBS_DIM
     act_dim: int = len(spec.ACTUATOR_NAMES)
     gait_clock: bool = True
+    swing_targets: bool = False
 
     def __post_init__(self) -> None:
-        want = LOWLEVEL_OBS_DIM + (GAIT_OBS_DIM if self.gait_clock else 0)
+        if self.swing_targets and not self.gait_clock:
+            raise ValueError("swing_targets needs gait_clock")
+        want = obs_dim_of(self.gait_clock, self.swing_targets)
         if self.obs_dim != want:
-            raise ValueError(f"obs_dim {self.obs_dim} does not match gait_clock={self.gait_clock} ({want})")
+            raise ValueError(
+                f"obs_dim {self.obs_dim} does not match gait_clock={self.gait_clock}, "
+                f"swing_targets={self.swing_targets} ({want})"
+            )
+
+    @classmethod
+    def with_inputs(cls, gait_clock: bool = True, swing_targets: bool = False) -> LearnedLowLevelConfig:
+        """The default network on these inputs (``obs_dim`` to match)."""
+        return cls(obs_dim=obs_dim_of(gait_clock, swing_targets), gait_clock=gait_clock, swing_targets=swing_targets)
+
+
+def obs_dim_of(gait_clock: bool, swing_targets: bool) -> int:
+    """The observation size with (or without) the gait clock and the swing-foot targets."""
+    return LOWLEVEL_OBS_DIM + (GAIT_OBS_DIM if gait_clock else 0) + (SWING_OBS_DIM if swing_targets else 0)
 
 
 class TorquePolicy(nn.Module):
@@ -118,7 +141,9 @@ class ObservationBuilder:
     the gait clock). With the clock, every call is one control step: it advances the clock by
     ``control_dt_s`` with the command (call :meth:`reset` at an episode's start)."""
 
-    def __init__(self, gait_clock: bool = False, control_dt_s: float = 0.002) -> None:
+    def __init__(self, gait_clock: bool = False, control_dt_s: float = 0.002, swing_targets: bool = False) -> None:
+        if swing_targets and not gait_clock:
+            raise ValueError("swing_targets needs gait_clock")
         self.model = pinocchio_model()
         self.data = self.model.createData()
         self.ee_frame = self.model.getFrameId(spec.EE_FRAME)
@@ -128,14 +153,23 @@ class ObservationBuilder:
         # The whole-body QP's trot, so a student sees the clock its expert walks by.
         self.gait = GaitConfig()
         self.clock = TrotScheduler(self.gait) if gait_clock else None
+        self.swing_targets = swing_targets
+        # As the QP: nominal feet from the base at the standing pose, the stance's trunk height.
+        q0 = standing_configuration()
+        pin.framesForwardKinematics(self.model, self.data, q0)
+        self.nominal_feet = np.array([self.data.oMf[f].translation - q0[:3] for f in self.foot_frames])
+        self.height_m = float(q0[2])
+        self._liftoff = np.zeros((4, 3))
+        self._was_stance = np.ones(4, dtype=bool)
 
     @property
     def dim(self) -> int:
-        return LOWLEVEL_OBS_DIM + (GAIT_OBS_DIM if self.clock is not None else 0)
+        return obs_dim_of(self.clock is not None, self.swing_targets)
 
     def reset(self) -> None:
         if self.clock is not None:
             self.clock.reset()
+        self._was_stance[:] = True
 
     def __call__(self, state: RobotState, command: Command) -> np.ndarray:
         rot_wb = Rotation.from_quat(state.q[3:7]).as_matrix()
@@ -150,16 +184,46 @@ class ObservationBuilder:
         legs = self.clock.legs()
         phi = 2.0 * np.pi * self.clock.phi
         feet = [rot_wh.T @ (self.data.oMf[f].translation - state.q[:3]) for f in self.foot_frames]
-        return np.concatenate(
-            [
-                base,
-                [float(self.clock.walking), np.sin(phi), np.cos(phi)],
-                [float(leg.stance) for leg in legs],
-                [leg.progress for leg in legs],
-                np.asarray(state.foot_contact, dtype=float),
-                np.concatenate(feet),
-            ]
-        )
+        parts = [
+            base,
+            [float(self.clock.walking), np.sin(phi), np.cos(phi)],
+            [float(leg.stance) for leg in legs],
+            [leg.progress for leg in legs],
+            np.asarray(state.foot_contact, dtype=float),
+            np.concatenate(feet),
+        ]
+        if self.swing_targets:
+            parts.append(self._swing_errors(state, command, rot_wb, rot_wh, legs))
+        return np.concatenate(parts)
+
+    def _swing_errors(
+        self, state: RobotState, command: Command, rot_wb: np.ndarray, rot_wh: np.ndarray, legs: list[LegPhase]
+    ) -> np.ndarray:
+        """Per leg, the QP's swing reference now less the foot (heading frame; 0 in stance)."""
+        yaw = float(np.arctan2(rot_wb[1, 0], rot_wb[0, 0]))
+        v_world = rot_wb @ state.v[:3]
+        out = np.zeros((4, 3))
+        for k, leg in enumerate(legs):
+            foot = self.data.oMf[self.foot_frames[k]].translation
+            if leg.stance:
+                self._was_stance[k] = True
+                continue
+            if self._was_stance[k]:
+                self._liftoff[k] = foot.copy()
+                self._was_stance[k] = False
+            p_td = foothold(
+                self.nominal_feet[k],
+                state.q[:3],
+                v_world,
+                yaw,
+                command.base_vel,
+                leg.time_to_touchdown_s,
+                self.gait,
+                self.height_m,
+            )
+            ref = swing_reference(self._liftoff[k], p_td, leg.progress, self.gait.swing_s, self.gait.swing_height_m)
+            out[k] = rot_wh.T @ (ref.pos - foot)
+        return out.reshape(-1)
 
     def _base(self, state: RobotState, command: Command, gravity_b: np.ndarray, ee_h: np.ndarray) -> np.ndarray:
         return np.concatenate(
@@ -193,7 +257,7 @@ class LearnedLowLevel:
         self.control_dt_s = control_dt_s
         path = Path(checkpoint) if checkpoint is not None else DEFAULT_CHECKPOINT
         self.policy, self.config = load_policy(path)
-        self.obs = ObservationBuilder(self.config.gait_clock, control_dt_s)
+        self.obs = ObservationBuilder(self.config.gait_clock, control_dt_s, self.config.swing_targets)
         self.limits = np.array([j.effort_limit for j in spec.ACTUATED_JOINTS])
         self.pd = JointPD.default()
         self.pd_target = standing_targets()

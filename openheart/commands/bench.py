@@ -1,4 +1,4 @@
-"""``openheart bench controller|step-response|transport``: benchmarks that print one JSON object.
+"""``openheart bench controller|step-response|low-level|transport``: benchmarks that print one JSON object.
 
 Each benchmark's code lives beside what it measures; this module only wires
 the CLI (``controllers.bench`` and ``openheart.services.bench``).
@@ -7,6 +7,7 @@ the CLI (``controllers.bench`` and ``openheart.services.bench``).
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -23,6 +24,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     s = bsub.add_parser("step-response", help="whole-body QP: how fast the trunk follows base-velocity steps")
     s.add_argument("--json", action="store_true", help="print one JSON object only")
     s.set_defaults(handler=_step_response)
+
+    lo = bsub.add_parser(
+        "low-level", help="one low level alone on random EE and base-velocity commands: falls, tracking, step time"
+    )
+    lo.add_argument("--low-level", default="learned", choices=("qp", "learned", "pd"))
+    lo.add_argument("--checkpoint", type=Path, default=None, help="learned: a checkpoint (default: the committed one)")
+    lo.add_argument("--walk", action="store_true", help="random base velocities too (a quarter of segments stand)")
+    lo.add_argument("--episodes", type=int, default=10)
+    lo.add_argument("--episode-s", type=float, default=6.0)
+    lo.add_argument("--seed", type=int, default=0)
+    lo.add_argument("--json", action="store_true", help="print one JSON object only")
+    lo.set_defaults(handler=_low_level)
 
     t = bsub.add_parser("transport", help="Zenoh latency and lockstep real-time factor")
     t.add_argument("--json", action="store_true", help="print one JSON object only")
@@ -41,6 +54,12 @@ def _step_response(args: argparse.Namespace) -> int:
     from controllers.bench import run_step_response
 
     return run_step_response(args)
+
+
+def _low_level(args: argparse.Namespace) -> int:
+    from controllers.bench import run_low_level
+
+    return run_low_level(args)
 
 
 def _transport(args: argparse.Namespace) -> int:

@@ -15,6 +15,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episodes", type=int, default=4, help="episodes per iteration")
     p.add_argument("--episode-s", type=float, default=6.0)
     p.add_argument("--walk", action="store_true", help="random base velocities too")
+    p.add_argument("--epochs", type=int, default=40, help="fitting epochs per iteration")
+    p.add_argument("--swing-targets", action="store_true", help="the QP's swing-foot references in the observation too")
+    p.add_argument("--beta-decay", type=float, default=0.75, help="the expert's share shrinks by this each iteration")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, default=None, help="checkpoint path (default: the committed one)")
     p.set_defaults(handler=_distill)
@@ -22,7 +25,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def _distill(args: argparse.Namespace) -> int:
     from controllers.distill import DistillConfig, distill
-    from controllers.learned import DEFAULT_CHECKPOINT
+    from controllers.learned import DEFAULT_CHECKPOINT, LearnedLowLevelConfig
 
     cfg = replace(
         DistillConfig(),
@@ -31,6 +34,9 @@ def _distill(args: argparse.Namespace) -> int:
         episodes_per_iteration=args.episodes,
         episode_s=args.episode_s,
         walk=args.walk,
+        epochs=args.epochs,
+        beta_decay=args.beta_decay,
+        net=LearnedLowLevelConfig.with_inputs(gait_clock=True, swing_targets=args.swing_targets),
         seed=args.seed,
     )
     result = distill(cfg, args.out or DEFAULT_CHECKPOINT)

@@ -12,6 +12,7 @@ from controllers.distill import DistillConfig, distill
 from controllers.learned import (
     GAIT_OBS_DIM,
     LOWLEVEL_OBS_DIM,
+    SWING_OBS_DIM,
     LearnedLowLevel,
     LearnedLowLevelConfig,
     ObservationBuilder,
@@ -97,3 +98,61 @@ def test_dagger_student_of_a_standing_expert_stands(tmp_path: Path) -> None:
         world.apply_joint_command(low.step(world.robot_state(seq=k), Command.default()))
         world.step()
     assert abs(world.base_height_m() - q0[2]) < 0.05
+
+
+def test_the_low_level_bench_drives_a_low_level_alone_and_refuses_a_checkpoint_for_the_qp() -> None:
+    import json
+    import subprocess
+    import sys
+
+    def bench(*args: str) -> subprocess.CompletedProcess[str]:
+        return subprocess.run(
+            [sys.executable, "-m", "openheart.cli", "bench", "low-level", *args, "--json"],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
+
+    r = bench("--low-level", "pd", "--walk", "--episodes", "2", "--episode-s", "3")
+    assert r.returncode == 0, r.stderr
+    out = json.loads(r.stdout)
+    assert out["low_level"] == "pd" and out["episodes"] == 2 and out["walk"] is True
+    assert out["falls"] == 0  # the stance PD stands, whatever it is told
+    # It does not walk: where a segment asked to, the error is the command itself.
+    assert out["walking_segments"] == 0 or out["vel_err_mps"] > 0.05
+    assert out["step_ms_median"] > 0 and out["ee_err_m"] > 0
+    r = bench("--low-level", "qp", "--checkpoint", "x.pt", "--episodes", "1")
+    assert r.returncode == 2 and "--checkpoint" in r.stderr
+
+
+def test_the_swing_targets_are_the_qps_swing_references() -> None:
+    """With ``swing_targets`` the student sees, per swinging leg, the very foot target the
+    whole-body QP's swing task tracks at that step (the QP's own task, read back)."""
+    from controllers.wbc import WholeBodyQP
+
+    world = World()
+    world.set_q_pinocchio(standing_configuration())
+    qp = WholeBodyQP()
+    qp.reset(world.robot_state())
+    builder = ObservationBuilder(gait_clock=True, control_dt_s=qp.control_dt_s, swing_targets=True)
+    walk = replace(Command.default(), base_vel=np.array([0.25, 0.05, 0.3]))
+    compared = 0
+    for k in range(500):
+        cmd = walk if k >= 100 else Command.default()
+        state = world.robot_state(seq=k)
+        obs = builder(state, cmd)
+        world.apply_joint_command(qp.step(state, cmd))
+        assert obs.shape == (builder.dim,) == (LOWLEVEL_OBS_DIM + GAIT_OBS_DIM + SWING_OBS_DIM,)
+        errors = obs[-SWING_OBS_DIM:].reshape(4, 3)
+        rot_wh, _ = state.T_world_heading()
+        for leg in range(4):
+            if qp.last_info.stance[leg]:
+                continue
+            foot = builder.data.oMf[builder.foot_frames[leg]].translation
+            target = foot + rot_wh @ errors[leg]
+            assert np.allclose(target, qp._foot_tasks[leg].target_world, atol=1e-9)
+            compared += 1
+        world.step(round(qp.control_dt_s / world.dt_s))
+    assert compared > 200
+    with pytest.raises(ValueError, match="needs gait_clock"):
+        ObservationBuilder(swing_targets=True)
