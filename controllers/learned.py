@@ -22,7 +22,7 @@ gripper close                1    0 / 1
 base height                  1    [m] (odometry)
 ==========================  ====  =======================================
 
-With ``gait_clock`` (:class:`LearnedLowLevelConfig`, the default for new checkpoints;
+With ``gait_clock`` (:class:`LearnedLowLevelConfig`; off in the committed checkpoint;
 ``GAIT_OBS_DIM`` = 27 more, 91 in all) the low level runs the whole-body QP's own trot clock
 (:class:`controllers.gait.TrotScheduler`, advanced by each step's base-velocity command, as the
 QP advances it) and also observes:
@@ -86,9 +86,9 @@ class LearnedLowLevelConfig:
     """Network shape; saved beside every checkpoint."""
 
     hidden: tuple[int, ...] = (256, 256, 128)
-    obs_dim: int = LOWLEVEL_OBS_DIM + GAIT_OBS_DIM
+    obs_dim: int = LOWLEVEL_OBS_DIM
     act_dim: int = len(spec.ACTUATOR_NAMES)
-    gait_clock: bool = True
+    gait_clock: bool = False
     swing_targets: bool = False
 
     def __post_init__(self) -> None:
@@ -102,7 +102,7 @@ class LearnedLowLevelConfig:
             )
 
     @classmethod
-    def with_inputs(cls, gait_clock: bool = True, swing_targets: bool = False) -> LearnedLowLevelConfig:
+    def with_inputs(cls, gait_clock: bool = False, swing_targets: bool = False) -> LearnedLowLevelConfig:
         """The default network on these inputs (``obs_dim`` to match)."""
         return cls(obs_dim=obs_dim_of(gait_clock, swing_targets), gait_clock=gait_clock, swing_targets=swing_targets)
 

@@ -16,7 +16,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episode-s", type=float, default=6.0)
     p.add_argument("--walk", action="store_true", help="random base velocities too")
     p.add_argument("--epochs", type=int, default=40, help="fitting epochs per iteration")
-    p.add_argument("--swing-targets", action="store_true", help="the QP's swing-foot references in the observation too")
+    p.add_argument(
+        "--gait-clock", action="store_true", help="the QP's trot clock, contacts and feet in the observation"
+    )
+    p.add_argument(
+        "--swing-targets", action="store_true", help="the QP's swing-foot references as well (needs --gait-clock)"
+    )
     p.add_argument("--beta-decay", type=float, default=0.75, help="the expert's share shrinks by this each iteration")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", type=Path, default=None, help="checkpoint path (default: the committed one)")
@@ -24,6 +29,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _distill(args: argparse.Namespace) -> int:
+    if args.swing_targets and not args.gait_clock:
+        raise SystemExit("--swing-targets needs --gait-clock")
     from controllers.distill import DistillConfig, distill
     from controllers.learned import DEFAULT_CHECKPOINT, LearnedLowLevelConfig
 
@@ -36,7 +43,7 @@ def _distill(args: argparse.Namespace) -> int:
         walk=args.walk,
         epochs=args.epochs,
         beta_decay=args.beta_decay,
-        net=LearnedLowLevelConfig.with_inputs(gait_clock=True, swing_targets=args.swing_targets),
+        net=LearnedLowLevelConfig.with_inputs(gait_clock=args.gait_clock, swing_targets=args.swing_targets),
         seed=args.seed,
     )
     result = distill(cfg, args.out or DEFAULT_CHECKPOINT)

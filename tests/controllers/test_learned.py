@@ -37,7 +37,8 @@ def test_observation_has_the_documented_size() -> None:
     assert gait[0] == 0.0 and np.all(gait[3:7] == 1.0) and np.all(gait[7:11] == 0.0) and np.all(gait[11:15] == 1.0)
     assert np.all(gait[15:].reshape(4, 3)[:, 2] < -0.2)
     with pytest.raises(ValueError, match="obs_dim"):
-        LearnedLowLevelConfig(obs_dim=LOWLEVEL_OBS_DIM)  # the clock's inputs missing
+        LearnedLowLevelConfig(obs_dim=LOWLEVEL_OBS_DIM, gait_clock=True)  # the clock's inputs missing
+    assert LearnedLowLevelConfig.with_inputs(True, True).obs_dim == LOWLEVEL_OBS_DIM + GAIT_OBS_DIM + SWING_OBS_DIM
 
 
 def test_the_students_clock_is_the_experts() -> None:
@@ -81,15 +82,26 @@ def test_bad_checkpoint_is_a_clear_error(tmp_path: Path) -> None:
         LearnedLowLevel(checkpoint=bad)
 
 
-def test_dagger_student_of_a_standing_expert_stands(tmp_path: Path) -> None:
-    """Distil the joint-PD stance (fast expert) and run the student alone."""
-    cfg = replace(DistillConfig(), expert="pd", iterations=3, episodes_per_iteration=2, episode_s=2.0, epochs=25)
+@pytest.mark.parametrize("clock", [False, True])
+def test_dagger_student_of_a_standing_expert_stands(tmp_path: Path, clock: bool) -> None:
+    """Distil the joint-PD stance (fast expert) and run the student alone, with and without the
+    gait clock in its observation."""
+    cfg = replace(
+        DistillConfig(),
+        expert="pd",
+        iterations=3,
+        episodes_per_iteration=2,
+        episode_s=2.0,
+        epochs=25,
+        net=LearnedLowLevelConfig.with_inputs(gait_clock=clock),
+    )
     out = tmp_path / "student.pt"
     result = distill(cfg, out, progress=False)
     assert out.is_file() and out.with_suffix(".json").is_file()
     assert result.student_falls == 0
     low = make_low_level("learned", checkpoint=out)
-    assert isinstance(low, LowLevelController)
+    assert isinstance(low, LearnedLowLevel) and isinstance(low, LowLevelController)
+    assert low.config.gait_clock == clock and low.obs.dim == cfg.net.obs_dim
     world = World()
     q0 = standing_configuration()
     world.set_q_pinocchio(q0)
