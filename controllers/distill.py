@@ -312,5 +312,5 @@ def _fit(
             opt.zero_grad()
             loss.backward()
             opt.step()
-            loss_v = float(loss)
+            loss_v = float(loss.detach())
     return loss_v

@@ -15,6 +15,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--episodes", type=int, default=4, help="episodes per iteration")
     p.add_argument("--episode-s", type=float, default=6.0)
     p.add_argument("--walk", action="store_true", help="random base velocities too")
+    p.add_argument("--stand-share", type=float, default=0.25, help="with --walk: the share of segments that stand")
     p.add_argument("--epochs", type=int, default=40, help="fitting epochs per iteration")
     p.add_argument(
         "--gait-clock", action="store_true", help="the QP's trot clock, contacts and feet in the observation"
@@ -41,6 +42,7 @@ def _distill(args: argparse.Namespace) -> int:
         episodes_per_iteration=args.episodes,
         episode_s=args.episode_s,
         walk=args.walk,
+        stand_share=args.stand_share,
         epochs=args.epochs,
         beta_decay=args.beta_decay,
         net=LearnedLowLevelConfig.with_inputs(gait_clock=args.gait_clock, swing_targets=args.swing_targets),
