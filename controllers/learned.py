@@ -43,7 +43,8 @@ stance): the same lift-off point, Raibert + capture-point foothold and swing cur
 
 A trot is a clock-driven pattern: without the clock the network cannot tell which pair of
 legs the expert was about to lift, and a walking student distilled without it fell in every
-episode.
+episode. With it students walk, but none so far also stands as well as the committed
+clock-free one (``openheart bench low-level``; docs/controller.md, "The learned low level").
 
 Action: (19,) a torque *residual* on top of a fixed joint PD to the nominal stance,
 normalised by each motor's limit: ``tau = limit * a + kp (q_nom - q) - kd qd``. The
