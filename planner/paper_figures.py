@@ -14,13 +14,15 @@
 The episodes are :func:`openheart.evaluation.run_episode`'s, with the seed ``openheart eval``
 gives the same object and episode, so a figure shows an episode of the committed report::
 
-    openheart figures transition --object test_01_left_handle test_10_down_handle \\
+    openheart figures transition --object test_11_down_knob test_10_down_handle test_01_left_handle \\
         --out docs/images/artiest_transition.png
-    openheart figures saliency --object test_03_right_bar test_13_drawer_handle \\
+    openheart figures saliency --object test_03_right_bar test_07_up_handle test_14_drawer_knob \\
         --out docs/images/saliency.png
 
 Each writes a JSON beside the PNG with the figures' numbers (per-phase mean errors and gate,
-per-point saliency).
+per-point saliency). ``openheart figures gate`` (:func:`split_summary`) gives the three
+estimates by phase over a whole split, beside the best any gate could make of them
+(:func:`best_gate_error`).
 """
 
 from __future__ import annotations
