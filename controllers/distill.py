@@ -23,6 +23,7 @@ import torch
 from tqdm import tqdm
 
 from controllers.learned import (
+    EE_ERROR_IN_OBS,
     RESIDUAL_RANGE,
     LearnedLowLevelConfig,
     ObservationBuilder,
@@ -191,7 +192,7 @@ def rollout(
         obs = builder(state, cmd)
         obs_l.append(obs)
         lab_l.append(label)
-        ee_err.append(float(np.linalg.norm(obs[52:55])))
+        ee_err.append(float(np.linalg.norm(obs[EE_ERROR_IN_OBS])))
         use_expert = student is None or rng.random() < beta
         act = label if use_expert else student(obs)  # type: ignore[misc]
         world.apply_torques(act * limits + _pd_torques(world))
@@ -221,7 +222,7 @@ def drive(
         state = world.robot_state(seq=k)
         cmd = sampler(state.stamp_s)
         speed.add(state, cmd.base_vel)
-        ee_err.append(float(np.linalg.norm(builder(state, cmd)[52:55])))
+        ee_err.append(float(np.linalg.norm(builder(state, cmd)[EE_ERROR_IN_OBS])))
         t0 = time.perf_counter()
         jc = low.step(state, cmd)
         step_s.append(time.perf_counter() - t0)

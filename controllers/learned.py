@@ -73,6 +73,8 @@ from robots import spec
 from robots.loaders import pinocchio_model, standing_configuration
 
 LOWLEVEL_OBS_DIM = 64
+#: Where the EE position error (target - current, heading frame) lies in the observation.
+EE_ERROR_IN_OBS = slice(52, 55)
 #: Observations the gait clock adds (see the module docstring).
 GAIT_OBS_DIM = 27
 #: Observations the swing-foot targets add on top of the clock's.

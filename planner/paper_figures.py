@@ -28,7 +28,7 @@ estimates by phase over a whole split, beside the best any gate could make of th
 from __future__ import annotations
 
 import json
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -94,21 +94,28 @@ class EpisodeRecord:
 
     def phase_means(self) -> dict[str, dict[str, float | None]]:
         """Per phase (and ``entire``): mean error of each estimate, mean gamma, share of steps."""
-        out: dict[str, dict[str, float | None]] = {}
-        for ph in ("before", "during", "after", "entire"):
-            m = np.ones(len(self.t_s), bool) if ph == "entire" else self.phase == ph
-            row: dict[str, float | None] = {"share": float(m.mean()) if len(m) else 0.0}
-            for k in ESTIMATES:
-                row[f"err_{k}_rad"] = float(self.errors[k][m].mean()) if m.any() else None
-            row["err_best_gate_rad"] = float(self.gate_best[m].mean()) if m.any() else None
-            row["gamma"] = float(self.gamma[m].mean()) if m.any() else None
-            out[ph] = row
-        return out
+        return phase_means([self])
 
     def first_touch(self) -> int | None:
         """Index of the first step that touches the moving part (``None``: never)."""
         hit = np.flatnonzero(self.phase != "before")
         return int(hit[0]) if hit.size else None
+
+
+def phase_means(records: list[EpisodeRecord]) -> dict[str, dict[str, float | None]]:
+    """Over every step of ``records``, per phase (and ``entire``): the share of the steps, the
+    mean error of each estimate and of the best gate, and the mean gamma."""
+    phase = np.concatenate([r.phase for r in records])
+    series = {f"err_{k}_rad": np.concatenate([r.errors[k] for r in records]) for k in ESTIMATES}
+    series["err_best_gate_rad"] = np.concatenate([r.gate_best for r in records])
+    series["gamma"] = np.concatenate([r.gamma for r in records])
+    out: dict[str, dict[str, float | None]] = {}
+    for ph in ("before", "during", "after", "entire"):
+        m = np.ones(len(phase), bool) if ph == "entire" else phase == ph
+        row: dict[str, float | None] = {"share": float(m.mean()) if len(m) else 0.0}
+        row.update({k: float(v[m].mean()) if m.any() else None for k, v in series.items()})
+        out[ph] = row
+    return out
 
 
 def load_planner(
@@ -190,7 +197,7 @@ def _record_job(job: tuple[str, int, str]) -> EpisodeRecord:
     torch.set_num_threads(1)
     name, episode, low_level = job
     rec = record_episode(name, episode, low_level)
-    return EpisodeRecord(**{**rec.__dict__, "observations": rec.observations[:0]})  # keep the pickle small
+    return replace(rec, observations=rec.observations[:0])  # keep the pickle small
 
 
 def split_summary(split: str, episodes: int = 1, low_level: str = "qp", workers: int = 2) -> dict[str, Any]:
@@ -208,26 +215,12 @@ def split_summary(split: str, episodes: int = 1, low_level: str = "qp", workers:
     jobs = [(o.name, e, low_level) for o in list_objects(split) for e in range(episodes)]
     with mp.get_context("spawn").Pool(min(workers, len(jobs))) as pool:
         records = list(tqdm(pool.imap(_record_job, jobs), total=len(jobs), desc=f"{split} episodes", leave=False))
-    phase = np.concatenate([r.phase for r in records])
-    pooled = EpisodeRecord(
-        object=split,
-        episode=-1,
-        seed=-1,
-        success=False,
-        t_s=np.zeros(len(phase)),
-        errors={k: np.concatenate([r.errors[k] for r in records]) for k in ESTIMATES},
-        gamma=np.concatenate([r.gamma for r in records]),
-        phase=phase,
-        open_fraction=np.concatenate([r.open_fraction for r in records]),
-        observations=np.zeros((0, 0)),
-        gate_best=np.concatenate([r.gate_best for r in records]),
-    )
     return {
         "split": split,
         "episodes": len(records),
         "low_level": low_level,
         "success_rate": float(np.mean([r.success for r in records])),
-        "by_phase": pooled.phase_means(),
+        "by_phase": phase_means(records),
     }
 
 

@@ -324,10 +324,13 @@ def finger_distance_m(q_left_finger: float) -> float:
     return 2.0 * (q_left_finger - FINGER_PAD_INSET_M)
 
 
+_LEFT_FINGER = JOINT_NAMES.index("left_finger")
+
+
 def finger_gap_m(joint_pos: np.ndarray) -> float:
     """Distance between the finger pads [m] for a joint-position vector (``JOINT_NAMES`` order,
     ``RobotState.joint_pos``)."""
-    return finger_distance_m(float(joint_pos[JOINT_NAMES.index("left_finger")]))
+    return finger_distance_m(float(joint_pos[_LEFT_FINGER]))
 
 
 @dataclass(frozen=True)

@@ -10,6 +10,7 @@ import pytest
 
 from controllers.distill import DistillConfig, distill
 from controllers.learned import (
+    EE_ERROR_IN_OBS,
     GAIT_OBS_DIM,
     LOWLEVEL_OBS_DIM,
     SWING_OBS_DIM,
@@ -29,6 +30,7 @@ def test_observation_has_the_documented_size() -> None:
     world.set_q_pinocchio(standing_configuration())
     obs = ObservationBuilder()(world.robot_state(), Command.default())
     assert obs.shape == (LOWLEVEL_OBS_DIM,) and np.all(np.isfinite(obs))
+    assert np.allclose(obs[EE_ERROR_IN_OBS] + obs[49:52], Command.default().ee_pos_m)  # target - EE, after the EE
     clocked = ObservationBuilder(gait_clock=True)
     obs = clocked(world.robot_state(), Command.default())
     assert obs.shape == (LOWLEVEL_OBS_DIM + GAIT_OBS_DIM,) == (clocked.dim,) and np.all(np.isfinite(obs))

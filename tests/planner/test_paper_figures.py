@@ -17,6 +17,7 @@ from planner.paper_figures import (
     ESTIMATES,
     best_gate_error,
     load_planner,
+    phase_means,
     plot_saliency,
     plot_transition,
     point_saliency,
@@ -53,6 +54,8 @@ def test_the_recorded_episode_is_the_evals_and_every_step_is_read(record) -> Non
     assert np.all(record.gate_best <= np.minimum(record.errors["ext"], record.errors["prop"]) + 1e-6)
     assert np.all(record.gate_best <= record.errors["mix"] + 0.02)  # the gate's own gamma, to the 0.01 grid
     assert means["entire"]["err_best_gate_rad"] <= means["entire"]["err_mix_rad"] + 1e-3  # type: ignore[operator]
+    # Pooled over episodes, the means are over all their steps: the same episode twice is itself.
+    assert phase_means([record, record]) == means
     # Where the gate gives the proprioceptive estimate no weight, alpha_mix is alpha_ext.
     shut = record.gamma < 1e-4
     assert shut.any()
